@@ -1,0 +1,48 @@
+# rsn: `make help` lists the targets. Every target creates .venv first if it is missing.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+export PATH := $(abspath $(BIN)):$(PATH)
+STAMP := $(VENV)/.installed
+
+.DEFAULT_GOAL := help
+
+help: ## List the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
+
+$(STAMP): pyproject.toml
+	test -d $(VENV) || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP) ## Create .venv and install rsn with its pinned dependencies
+
+repro: $(STAMP) ## Run the whole pipeline (dvc repro) on params.yaml
+	dvc repro
+
+smoke: $(STAMP) ## Run the pipeline on the smoke profile in a temporary copy (what CI does)
+	bash .ci/smoke
+
+test: $(STAMP) ## Run the default test suite (slow tests excluded)
+	pytest -n 2
+
+test-all: $(STAMP) ## Run every test, the slow ones too
+	pytest -n 2 -m ''
+
+lint: $(STAMP) ## Check lint and formatting with ruff
+	ruff check .
+	ruff format --check .
+
+format: $(STAMP) ## Apply ruff's fixes and formatting
+	ruff check --fix .
+	ruff format .
+
+params: $(STAMP) ## Compose conf/ into params.yaml (what `dvc exp run -S` does)
+	python -m rsn.config
+
+bench: $(STAMP) ## Run the benchmarks in bench/
+	python -m bench
+
+.PHONY: help install repro smoke test test-all lint format params bench

@@ -1,0 +1,12 @@
+# Root of the Hydra composition. `dvc exp run -S key=value` composes this into params.yaml;
+# `make params` does the same with no overrides (the committed params.yaml).
+defaults:
+  - paths: default
+  - dataset: surgical_instrument
+  - augment: paper
+  - tracking: local
+  - profile: full
+  - _self_
+
+# Every random choice in the pipeline derives its seed from this one.
+seed: 20170101

@@ -1,0 +1,9 @@
+# @package _global_
+# The whole pipeline on a handful of originals, for CI and a first look: under 2 minutes.
+profile:
+  name: smoke
+augment:
+  segmentation:
+    originals: [1, 2, 3, 4, 5, 6]
+  recognition:
+    originals_per_class: 2

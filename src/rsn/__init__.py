@@ -1,0 +1,1 @@
+"""rsn: reproduction of Zhou & Wachs, "Finding a Needle in a Haystack"."""

@@ -4,6 +4,16 @@ paths:
   manifest: manifest/surgical-instrument-dataset.sha256
   raw: data/raw
   augmented: data/augmented
+  segmentation_set: data/augmented/segmentation
+  recognition_published: data/augmented/recognition_published
+  recognition_regenerated: data/augmented/recognition_regenerated
+  augment_reports: reports/augment
+  segmentation: data/segmentation
+  segmentation_reports: reports/segmentation
+  grasp: data/grasp
+  grasp_reports: reports/grasp
+  recognition: data/recognition
+  recognition_reports: reports/recognition
 dataset:
   repository: tian-zhou/Surgical-Instrument-Dataset
   commit: 4522ac1e20a63e3180bf87368e8a8bdb2d315e08
@@ -37,6 +47,12 @@ augment:
     mirror: true
     pca_sigma: 0.1
     originals_per_class: null
+segmentation:
+  folds: 10
+grasp:
+  trials_per_instrument: 10
+recognition:
+  folds: 5
 tracking:
   enabled: true
   uri: sqlite:///mlflow.db

@@ -4,9 +4,13 @@ defaults:
   - paths: default
   - dataset: surgical_instrument
   - augment: paper
+  - segmentation: paper
+  - grasp: paper
+  - recognition: paper
   - tracking: local
   - profile: full
   - _self_
+  - override hydra/launcher: joblib
 
 # Every random choice in the pipeline derives its seed from this one.
 seed: 20170101

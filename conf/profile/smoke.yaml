@@ -1,9 +1,16 @@
 # @package _global_
 # The whole pipeline on a handful of originals, for CI and a first look: under 2 minutes.
+# One section per concern.
 profile:
   name: smoke
 augment:
   segmentation:
     originals: [1, 2, 3, 4, 5, 6]
   recognition:
-    originals_per_class: 2
+    originals_per_class: 4
+segmentation:
+  folds: 2
+grasp:
+  trials_per_instrument: 2
+recognition:
+  folds: 2

@@ -1,0 +1,2 @@
+# Instrument pack segmentation ("Instrument Pack Segmentation" section and experiment).
+folds: 10

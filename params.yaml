@@ -33,6 +33,8 @@ augment:
     - 270
     - 315
     originals: null
+    compare_with_published: true
+    n_jobs: 2
   recognition:
     use: regenerated
     angles:

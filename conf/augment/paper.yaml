@@ -4,6 +4,9 @@ segmentation:
   angles: [0, 45, 90, 135, 180, 225, 270, 315]
   # Originals (1..60) to keep; null keeps all. The smoke profile keeps a few.
   originals: null
+  # Measure every sample against the authors' image_rotated/ counterpart (PSNR, label IoU).
+  compare_with_published: true
+  n_jobs: 2
 recognition:
   # Which recognition set later stages use: the authors' 3,200 images, or ours made from their
   # 100 originals by the paper's recipe.

@@ -1,0 +1,131 @@
+"""Foreground of a pad image from a Gaussian-mixture background model of the empty pad.
+
+The paper records a frame of the empty pad, builds OpenCV's Gaussian-mixture background model
+(Zivkovic and van der Heijden, its reference [29]) from it and subtracts it from the frame that
+holds the instrument. The dataset has no empty-pad frame, so one is reconstructed from the
+image itself: the pad around the instrument. The outer ring of the image (``ring_px`` wide) is
+pad in almost every image; a quadratic illumination field is fitted to it per channel (robustly:
+ring pixels far from the first fit, such as an instrument touching the border or the pad's edge,
+are dropped and the field refitted). That smooth field is the empty-pad frame ``I_{t-1}``; the
+model learns it as its single frame, with the spread of the ring's inliers about the field as the
+initial variance (the pad's wrinkles and noise). The reconstruction uses nothing but colours
+relative to the image's own border, so it never sees the image's size or aspect ratio.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+# MOG2 marks shadows with this value and the foreground with 255.
+_SHADOW = 127
+# OpenCV clamps the mixture's variances to this range (its defaults); the initial variance too.
+_VAR_MIN, _VAR_MAX = 4.0, 75.0
+# Ring pixels farther than this many robust standard deviations from the first fit are outliers.
+_OUTLIER_SIGMAS = 3.0
+
+
+def empty_pad_frame(image: np.ndarray, *, ring_px: int) -> tuple[np.ndarray, float]:
+    """Reconstruct the empty pad behind `image` from its border ring.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR pad image with an instrument.
+    ring_px : int, keyword-only
+        Width of the border ring taken as pad.
+
+    Returns
+    -------
+    frame : (H, W, 3) uint8
+        The quadratic illumination field fitted to the ring's inlier pixels.
+    variance : float
+        Mean per-channel variance of the inliers about the field (grey levels squared).
+    """
+    height, width = image.shape[:2]
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    if ring_px < 1 or 2 * ring_px >= min(height, width):
+        raise ValueError(f"ring_px={ring_px} does not fit a {height}x{width} image")
+    ring = np.ones((height, width), bool)
+    ring[ring_px:-ring_px, ring_px:-ring_px] = False
+    ys, xs = np.nonzero(ring)
+    design = _quadratic_design(xs, ys, width, height)
+    colours = image[ys, xs].astype(np.float64)
+    coefficients, residual = _fit(design, colours)
+    distance = np.linalg.norm(residual, axis=1)
+    spread = 1.4826 * np.median(distance) + 1e-6
+    inliers = distance <= _OUTLIER_SIGMAS * spread
+    coefficients, residual = _fit(design[inliers], colours[inliers])
+    grid_y, grid_x = np.mgrid[0:height, 0:width]
+    field = _quadratic_design(grid_x.ravel(), grid_y.ravel(), width, height) @ coefficients
+    frame = np.clip(np.rint(field), 0, 255).astype(np.uint8).reshape(height, width, 3)
+    return frame, float(np.mean(residual**2))
+
+
+def fit_background(
+    image: np.ndarray, *, ring_px: int, var_threshold: float
+) -> cv2.BackgroundSubtractorMOG2:
+    """The Gaussian-mixture background model of the empty pad behind `image`.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR pad image with an instrument.
+    ring_px : int, keyword-only
+        Border ring taken as pad (see :func:`empty_pad_frame`).
+    var_threshold : float, keyword-only
+        MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
+
+    Returns
+    -------
+    cv2.BackgroundSubtractorMOG2
+        Trained on the reconstructed empty frame only; apply it with ``learningRate=0``.
+    """
+    frame, variance = empty_pad_frame(image, ring_px=ring_px)
+    model = cv2.createBackgroundSubtractorMOG2(
+        history=1, varThreshold=var_threshold, detectShadows=True
+    )
+    model.setVarInit(float(np.clip(variance, _VAR_MIN, _VAR_MAX)))
+    model.apply(frame, learningRate=1.0)
+    return model
+
+
+def foreground_mask(
+    model: cv2.BackgroundSubtractorMOG2, image: np.ndarray, *, smooth_px: int
+) -> np.ndarray:
+    """Foreground of `image` under the background `model`, shadows excluded.
+
+    Parameters
+    ----------
+    model : cv2.BackgroundSubtractorMOG2
+        From :func:`fit_background` (its frame size must be the image's).
+    image : (H, W, 3) uint8
+        BGR pad image.
+    smooth_px : int, keyword-only
+        Side of the square structuring element: a closing bridges the instrument's thin, shiny
+        parts, then an opening removes speckle of the pad's texture.
+
+    Returns
+    -------
+    (H, W) uint8
+        255 on the foreground, 0 elsewhere.
+    """
+    raw = model.apply(image, learningRate=0.0)
+    mask = np.where(raw > _SHADOW, 255, 0).astype(np.uint8)
+    if smooth_px > 1:
+        kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (smooth_px, smooth_px))
+        mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
+        mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
+    return mask
+
+
+def _quadratic_design(xs: np.ndarray, ys: np.ndarray, width: int, height: int) -> np.ndarray:
+    u = xs * (2.0 / max(width - 1, 1)) - 1.0
+    v = ys * (2.0 / max(height - 1, 1)) - 1.0
+    return np.stack([np.ones_like(u), u, v, u * u, u * v, v * v], axis=1)
+
+
+def _fit(design: np.ndarray, colours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    coefficients, *_ = np.linalg.lstsq(design, colours, rcond=None)
+    return coefficients, colours - design @ coefficients

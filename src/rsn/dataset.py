@@ -81,7 +81,7 @@ def fetch(sources: Sequence[str], destination: Path, *, timeout_s: float) -> str
             continue
         log.info("dataset fetched from %s", source)
         return source
-    raise DatasetError("no dataset source could be read:\n  " + "\n  ".join(failures))
+    raise DatasetError("no dataset source could be read: " + "; ".join(failures))
 
 
 def _member_path(info: zipfile.ZipInfo, archive: Path) -> PurePosixPath:

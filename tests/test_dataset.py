@@ -1,0 +1,134 @@
+"""Download, safe extraction and verification, on the real mirror and on crafted archives."""
+
+from __future__ import annotations
+
+import stat
+import time
+import zipfile
+from pathlib import Path
+
+import pytest
+from omegaconf import OmegaConf
+
+from rsn import dataset
+from rsn.dataset import DatasetError, fetch, safe_extract, verify, write_manifest
+
+REPO = Path(__file__).resolve().parents[1]
+MANIFEST = REPO / "manifest/surgical-instrument-dataset.sha256"
+
+
+def _zip(path: Path, members: dict[str, bytes], *, top: str = "Dataset-abc/") -> Path:
+    with zipfile.ZipFile(path, "w") as zf:
+        for name, data in members.items():
+            zf.writestr(top + name if top else name, data)
+    return path
+
+
+def test_the_real_mirror_unpacks_to_exactly_the_manifest(raw_root: Path) -> None:
+    assert verify(raw_root, MANIFEST) == 5425
+    assert (raw_root / "LICENSE").is_file()
+
+
+def test_unreachable_sources_fail_fast_with_every_reason(tmp_path: Path) -> None:
+    start = time.monotonic()
+    with pytest.raises(DatasetError) as error:
+        fetch(["http://127.0.0.1:9/none.zip", str(tmp_path / "missing.zip")], tmp_path / "o", timeout_s=2)
+    assert time.monotonic() - start < 5
+    assert "127.0.0.1:9" in str(error.value) and "missing.zip" in str(error.value)
+
+
+def test_next_source_is_used_when_the_first_fails(tmp_path: Path) -> None:
+    archive = _zip(tmp_path / "a.zip", {"f.txt": b"x"})
+    used = fetch(["http://127.0.0.1:9/none.zip", str(archive)], tmp_path / "o.zip", timeout_s=2)
+    assert used == str(archive) and (tmp_path / "o.zip").read_bytes() == archive.read_bytes()
+
+
+def test_environment_variable_replaces_the_local_mirror() -> None:
+    sources = ["https://example.org/a.zip", "../shared/x.zip"]
+    assert dataset.resolve_sources(sources, {dataset.MIRROR_ENV: "/m.zip"}) == [
+        "https://example.org/a.zip",
+        "/m.zip",
+    ]
+    assert dataset.resolve_sources(sources, {}) == sources
+
+
+@pytest.mark.parametrize(
+    "member, reason",
+    [("../evil.txt", "escapes"), ("/etc/evil", "absolute"), ("a\\..\\b", "escapes")],
+)
+def test_unsafe_members_are_refused_before_writing(tmp_path: Path, member: str, reason: str) -> None:
+    archive = _zip(tmp_path / "bad.zip", {"ok.txt": b"1", member: b"2"}, top="")
+    out = tmp_path / "out"
+    out.mkdir()
+    with pytest.raises(DatasetError, match=reason) as error:
+        safe_extract(archive, out)
+    assert "bad.zip" in str(error.value)
+    assert list(out.iterdir()) == []
+
+
+def test_symbolic_links_are_refused(tmp_path: Path) -> None:
+    archive = tmp_path / "link.zip"
+    with zipfile.ZipFile(archive, "w") as zf:
+        link = zipfile.ZipInfo("top/link")
+        link.external_attr = (stat.S_IFLNK | 0o777) << 16
+        zf.writestr(link, "/etc/passwd")
+    with pytest.raises(DatasetError, match="symbolic link"):
+        safe_extract(archive, tmp_path)
+
+
+def test_truncated_and_corrupt_archives_are_errors(tmp_path: Path, mirror_zip: Path) -> None:
+    truncated = tmp_path / "truncated.zip"
+    truncated.write_bytes(mirror_zip.read_bytes()[: 1 << 20])
+    with pytest.raises(DatasetError, match="truncated.zip: corrupt or truncated"):
+        safe_extract(truncated, tmp_path)
+    corrupt = _zip(tmp_path / "corrupt.zip", {"f.txt": b"A" * 1000})
+    data = bytearray(corrupt.read_bytes())
+    start = data.index(b"A" * 100)
+    data[start : start + 10] = b"B" * 10
+    corrupt.write_bytes(bytes(data))
+    with pytest.raises(DatasetError, match="corrupt.zip"):
+        safe_extract(corrupt, tmp_path / "o")
+
+
+def test_verification_names_missing_extra_and_changed_files(tmp_path: Path) -> None:
+    root = tmp_path / "root"
+    (root / "d").mkdir(parents=True)
+    for name in ("a", "b", "d/c"):
+        (root / name).write_text(name)
+    manifest = tmp_path / "m.sha256"
+    assert write_manifest(root, manifest) == 3
+    assert verify(root, manifest) == 3
+    (root / "a").write_text("tampered")
+    (root / "b").unlink()
+    (root / "new").write_text("")
+    with pytest.raises(DatasetError) as error:
+        verify(root, manifest)
+    message = str(error.value)
+    assert "1 missing: b" in message and "1 unexpected: new" in message
+    assert "1 checksum mismatch: a" in message
+
+
+def _cfg(tmp_path: Path, sources: list[str], manifest: Path):
+    return OmegaConf.create(
+        {
+            "paths": {"raw": str(tmp_path / "data/raw"), "manifest": str(manifest)},
+            "dataset": {"sources": sources, "timeout_s": 2},
+        }
+    )
+
+
+def test_stage_run_leaves_verified_data_or_nothing(tmp_path: Path) -> None:
+    archive = _zip(tmp_path / "ds.zip", {"LICENSE": b"GPL", "x/y.txt": b"y"})
+    expected = tmp_path / "expected"
+    safe_extract(archive, expected.mkdir() or expected)
+    manifest = tmp_path / "m.sha256"
+    write_manifest(expected, manifest)
+    result = dataset.run(_cfg(tmp_path, ["http://127.0.0.1:9/none.zip", str(archive)], manifest))
+    assert result["metrics"]["files"] == 2 and result["source"] == str(archive)
+    assert (tmp_path / "data/raw/x/y.txt").read_text() == "y"
+
+    wrong = _zip(tmp_path / "wrong.zip", {"LICENSE": b"MIT", "x/y.txt": b"y"})
+    with pytest.raises(DatasetError, match="checksum mismatch: LICENSE"):
+        dataset.run(_cfg(tmp_path, [str(wrong)], manifest))
+    assert sorted(p.name for p in (tmp_path / "data").iterdir()) == ["raw"]
+    assert (tmp_path / "data/raw/LICENSE").read_text() == "GPL"

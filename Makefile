@@ -11,10 +11,9 @@ STAMP := $(VENV)/.installed
 help: ## List the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-10s %s\n", $$1, $$2}'
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml requirements.lock
 	test -d $(VENV) || $(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[dev]'
+	$(BIN)/pip install -q -c requirements.lock -e '.[dev]'
 	touch $(STAMP)
 
 install: $(STAMP) ## Create .venv and install rsn with its pinned dependencies
@@ -42,7 +41,10 @@ format: $(STAMP) ## Apply ruff's fixes and formatting
 params: $(STAMP) ## Compose conf/ into params.yaml (what `dvc exp run -S` does)
 	python -m rsn.config
 
+lock: $(STAMP) ## Re-freeze every installed version into requirements.lock
+	pip freeze --exclude-editable > requirements.lock
+
 bench: $(STAMP) ## Run the benchmarks in bench/
 	python -m bench
 
-.PHONY: help install repro smoke test test-all lint format params bench
+.PHONY: help install repro smoke test test-all lint format params lock bench

@@ -7,6 +7,7 @@ defaults:
   - segmentation: paper
   - grasp: paper
   - recognition: paper
+  - report: paper
   - tracking: local
   - profile: full
   - _self_

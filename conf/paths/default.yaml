@@ -19,3 +19,6 @@ grasp_reports: ${.reports}/grasp
 # recognition
 recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition
+# report
+report_html: ${.reports}/index.html
+report_md: ${.reports}/REPORT.md

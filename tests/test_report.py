@@ -1,0 +1,86 @@
+"""The report's numbers are the metrics files' numbers, in Markdown and in HTML."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_dir
+
+from rsn.cli import CONF_DIR
+from rsn.report import format_number, lookup, run
+
+
+def _config(tmp_path: Path):
+    reports = tmp_path / "reports"
+    with initialize_config_dir(str(CONF_DIR), version_base="1.3"):
+        return compose(
+            "config",
+            overrides=[
+                f"paths.reports={reports}",
+                "report.stages=[report]",
+                "tracking.enabled=false",
+            ],
+        )
+
+
+def _write_metrics(cfg, generator: np.random.Generator) -> dict[str, float]:
+    """Give every key the report reads a random value; return label -> value."""
+    expected = {}
+    for experiment in cfg.report.experiments:
+        tree: dict = {}
+        for row in experiment.rows:
+            for key in (row.key, row.get("spread")):
+                if key:
+                    node = tree
+                    *parents, leaf = key.split(".")
+                    for part in parents:
+                        node = node.setdefault(part, {})
+                    node[leaf] = float(generator.uniform(0.01, 0.99))
+            expected[row.label] = lookup(tree, row.key)
+        Path(experiment.metrics).parent.mkdir(parents=True, exist_ok=True)
+        Path(experiment.metrics).write_text(json.dumps(tree))
+    return expected
+
+
+def test_every_reported_number_is_the_metrics_files_number(tmp_path: Path) -> None:
+    cfg = _config(tmp_path)
+    cfg.report.figures = []
+    expected = _write_metrics(cfg, np.random.default_rng(3))
+    run(cfg)
+    markdown = Path(cfg.paths.report_md).read_text()
+    page = Path(cfg.paths.report_html).read_text()
+    for label, value in expected.items():
+        match = re.search(rf"^\| {re.escape(label)} \| [^|]+ \| ([0-9.]+)", markdown, re.M)
+        assert match, label
+        assert match.group(1) == format_number(value)
+        assert float(match.group(1)) == pytest.approx(value, abs=5e-4)
+        assert f"<td>{label}</td>".replace("'", "&#x27;") in page
+
+
+def test_figures_are_embedded_and_a_missing_one_is_an_error(tmp_path: Path) -> None:
+    cfg = _config(tmp_path)
+    _write_metrics(cfg, np.random.default_rng(4))
+    png = tmp_path / "f.png"
+    png.write_bytes(b"\x89PNG\r\n\x1a\n fake")
+    cfg.report.figures = [{"number": 4, "title": "t", "caption": "c", "config": "x", "path": str(png)}]
+    run(cfg)
+    assert "data:image/png;base64," in Path(cfg.paths.report_html).read_text()
+    assert "![Figure 4](../f.png)" in Path(cfg.paths.report_md).read_text()
+    png.unlink()
+    with pytest.raises(ValueError, match="figures missing"):
+        run(cfg)
+
+
+def test_a_missing_metrics_file_is_named(tmp_path: Path) -> None:
+    cfg = _config(tmp_path)
+    with pytest.raises(ValueError, match=r"metrics\.json: metrics file missing"):
+        run(cfg)
+
+
+def test_number_formatting() -> None:
+    assert format_number(0.9) == "0.900" and format_number(480) == "480"
+    assert format_number(-0.0123, signed=True) == "-0.012" and format_number(None) == "—"

@@ -90,6 +90,19 @@ class StageRun:
             self._guard("log_artifact", self._mlflow.log_artifact, str(path))
 
 
+def _creation_lock(uri: str):
+    """Serialise the first use of an embedded SQLite store.
+
+    The first process to open a new ``mlflow.db`` creates its tables; two Hydra multirun jobs
+    doing so at once corrupt it, so they take turns on a lock file beside the database.
+    """
+    if not uri.startswith("sqlite:///"):
+        return contextlib.nullcontext()
+    from filelock import FileLock
+
+    return FileLock(uri.removeprefix("sqlite:///") + ".lock", timeout=120)
+
+
 def _params(config: Mapping[str, Any]) -> dict[str, str]:
     # MLflow caps a param value at 6000 characters; a long list is still worth keeping, cut.
     return {key: str(value)[:6000] for key, value in flatten(config).items()}
@@ -113,11 +126,13 @@ def stage_run(
     if not tracking.get("enabled", True):
         yield StageRun(None)
         return
+    uri = os.environ.get("MLFLOW_TRACKING_URI") or tracking["uri"]
     try:
         import mlflow
 
-        mlflow.set_tracking_uri(os.environ.get("MLFLOW_TRACKING_URI") or tracking["uri"])
-        mlflow.set_experiment(tracking["experiment"])
+        mlflow.set_tracking_uri(uri)
+        with _creation_lock(uri):
+            mlflow.set_experiment(tracking["experiment"])
         active = mlflow.start_run(
             run_name=stage,
             tags={"git.commit": git_commit(), "dvc.stage": stage},

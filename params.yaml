@@ -51,6 +51,20 @@ augment:
     mirror: true
     pca_sigma: 0.1
     originals_per_class: null
+    class_names:
+    - scalpel
+    - retractor
+    - scissors
+    - babcock_forceps
+    - hemostat
+    pca_rescale: false
+    fill: mean
+    centre: integer
+    duplicates:
+      foreground_threshold: 30
+      iou: 0.85
+      max_shift: 12
+      cross_class: 0.95
 segmentation:
   folds: 10
 grasp:

@@ -17,3 +17,23 @@ recognition:
   pca_sigma: 0.1
   # Originals per class to keep (of 20); null keeps all.
   originals_per_class: null
+  # X of X_Y.jpg; the dataset names none: read off the pictures (3 has Babcock's round
+  # fenestrated jaws, 4 a hemostat's pointed ones).
+  class_names: [scalpel, retractor, scissors, babcock_forceps, hemostat]
+  # Eq. 7 output. false: shift, round and clip to [0, 255] (the paper, Krizhevsky et al.).
+  # true: min-max stretch the shifted image to [0, 255], as the authors' published files are.
+  pca_rescale: false
+  # Rotation geometry, matched to the authors' variants (rsn.augment_recognition docstring):
+  # fill "mean" = the original's mean colour (theirs) or "black"; centre "integer" =
+  # (W // 2, H // 2) (theirs) or "exact" = ((W - 1) / 2, (H - 1) / 2).
+  fill: mean
+  centre: integer
+  # Duplicate originals (same picture published twice, or the same pose barely moved) share
+  # one cross-validation group. Within a class: instrument masks (pixels > foreground_threshold
+  # grey levels from the class's median image) with IoU >= iou after the best shift of at most
+  # max_shift px. Across classes: grey 64x48 thumbnails correlating >= cross_class.
+  duplicates:
+    foreground_threshold: 30
+    iou: 0.85
+    max_shift: 12
+    cross_class: 0.95

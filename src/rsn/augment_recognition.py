@@ -30,7 +30,8 @@ Duplicate originals
 -------------------
 The camera and the cloth never moved within a class, so the background is the same in all
 originals of a class and only the instrument differs. Two originals are duplicates when their
-instrument masks (pixels far from the class's median image) overlap with IoU >= ``iou`` after
+instrument masks (pixels far from the per-pixel median of the class's 20 originals, even when
+fewer are used) overlap with IoU >= ``iou`` after
 the best translation of at most ``max_shift`` pixels. Across classes (different sizes and
 crops) two originals are duplicates when their grey thumbnails correlate >= ``cross_class``.
 The published set has two byte-identical pairs (scalpel 13 = 14, Babcock 12 = 13) and one
@@ -169,6 +170,12 @@ def transform(
     return cv2.flip(image, 1) if mirror else image
 
 
+def class_background(originals: Sequence[np.ndarray]) -> np.ndarray:
+    """Per-pixel median of a class's originals, ``(H, W, 3)`` float: the cloth without the
+    instrument, since the camera and the cloth never moved within a class."""
+    return np.median(np.stack(originals), axis=0)
+
+
 def _foreground(image: np.ndarray, background: np.ndarray, threshold: float) -> np.ndarray:
     far = np.abs(image.astype(np.int16) - background).max(axis=2) > threshold
     opened = cv2.morphologyEx(far.astype(np.uint8), cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
@@ -198,6 +205,7 @@ def find_duplicates(
     iou: float,
     max_shift: int,
     cross_class: float,
+    backgrounds: Mapping[int, np.ndarray] | None = None,
 ) -> pd.DataFrame:
     """Pairs of originals that are the same picture (or nearly), within and across classes.
 
@@ -206,13 +214,17 @@ def find_duplicates(
     originals : mapping of (cls, original) to (H, W, 3) uint8
         All originals of one class share one size.
     foreground_threshold : float, keyword-only
-        Grey levels from the class's median image above which a pixel is instrument.
+        Grey levels from the class's background above which a pixel is instrument.
     iou : float, keyword-only
         Minimum instrument-mask IoU (after the best shift) of a duplicate pair in one class.
     max_shift : int, keyword-only
         Largest translation (pixels, each axis) tried when aligning two instrument masks.
     cross_class : float, keyword-only
         Minimum grey-thumbnail correlation of a duplicate pair from two classes.
+    backgrounds : mapping of cls to (H, W, 3), keyword-only, optional
+        The instrument-free image of each class. Default: the per-pixel median of the class's
+        `originals`, which needs at least 3 of them (the median of two is their mean, which
+        holds both instruments).
 
     Returns
     -------
@@ -229,7 +241,12 @@ def find_duplicates(
         shapes = {originals[key].shape for key in members}
         if len(shapes) != 1:
             raise ValueError(f"class {cls}: originals differ in size {sorted(shapes)}")
-        background = np.median(np.stack([originals[key] for key in members]), axis=0)
+        if backgrounds is not None:
+            background = backgrounds[cls]
+        elif len(members) >= 3:
+            background = class_background([originals[key] for key in members])
+        else:
+            raise ValueError(f"class {cls}: {len(members)} originals, too few for a background")
         masks = {
             key: _foreground(originals[key], background, foreground_threshold) for key in members
         }
@@ -443,7 +460,7 @@ def _write_panels(
     theirs = [published.get(i, "image") for i in first.index]
     ours = [regenerated.get(i, "image") for i in first.index if i < len(regenerated)]
     _write_png(report_dir / "variants_published_vs_regenerated.png",
-               np.vstack([_mosaic(theirs, 8), _mosaic(ours, 8)]))  # fmt: skip
+               np.vstack([_mosaic(theirs, 8, 0.35), _mosaic(ours, 8, 0.35)]))  # fmt: skip
     for row in duplicates.itertuples():
         pair = [originals[row.cls_a, row.original_a], originals[row.cls_b, row.original_b]]
         if pair[0].shape == pair[1].shape:
@@ -496,10 +513,16 @@ def build_recognition_sets(
     per_class = cfg.originals_per_class or ORIGINALS_PER_CLASS
     if not 1 <= per_class <= ORIGINALS_PER_CLASS:
         raise ValueError(f"augment.recognition.originals_per_class: {per_class} not in 1..20")
-    originals = _read_originals(raw, per_class)
+    every_original = _read_originals(raw, ORIGINALS_PER_CLASS)
+    originals = {key: image for key, image in every_original.items() if key[1] < per_class}
     keys = sorted(originals)
+    backgrounds = {
+        cls: class_background([every_original[cls, o] for o in range(ORIGINALS_PER_CLASS)])
+        for cls in range(CLASSES)
+    }
     duplicates = find_duplicates(
         originals,
+        backgrounds=backgrounds,
         foreground_threshold=float(cfg.duplicates.foreground_threshold),
         iou=float(cfg.duplicates.iou),
         max_shift=int(cfg.duplicates.max_shift),

@@ -161,7 +161,8 @@ def alpha_sigma(
     lighting : PcaLighting
         The eigen-decomposition the shifts are assumed to come from.
     grid : (G,) float, optional
-        Candidate values for sigma and the noise; default: a log grid from 1e-3 to 1e3.
+        Candidate values for sigma and the noise; default: a log grid from 1e-3 to 1e3, then
+        refined around the best pair.
 
     Returns
     -------
@@ -171,18 +172,29 @@ def alpha_sigma(
     shifts = np.asarray(shifts, dtype=np.float64)
     if shifts.ndim != 2 or shifts.shape[1] != 3 or len(shifts) < 2:
         raise ValueError(f"alpha_sigma: expected (N >= 2, 3) shifts, got {shifts.shape}")
-    grid = np.logspace(-3, 3, 241) if grid is None else np.asarray(grid, dtype=np.float64)
+    coarse = np.logspace(-3, 3, 121) if grid is None else np.asarray(grid, dtype=np.float64)
     basis = np.linalg.svd(np.eye(3) - 1.0 / 3.0)[0][:, :2]
     projected = shifts @ basis
     signal = basis.T @ lighting.eigenvectors @ np.diag(lighting.eigenvalues**2)
     signal = signal @ lighting.eigenvectors.T @ basis
     scatter = projected.T @ projected
-    sigma2 = grid[:, None, None, None] ** 2
-    noise2 = grid[None, :, None, None] ** 2
-    covariance = sigma2 * signal + noise2 * np.eye(2)
-    inverse = np.linalg.inv(covariance)
+    sigma, noise = _best_on_grid(coarse, coarse, signal, scatter, len(shifts))
+    if grid is None:
+        # Refine within one coarse step (a factor of 1.12) on either side: 0.2 % resolution.
+        fine = np.logspace(-0.05, 0.05, 51)
+        sigma, noise = _best_on_grid(sigma * fine, noise * fine, signal, scatter, len(shifts))
+    return {"sigma": sigma, "noise": noise}
+
+
+def _best_on_grid(
+    sigmas: np.ndarray, noises: np.ndarray, signal: np.ndarray, scatter: np.ndarray, count: int
+) -> tuple[float, float]:
+    covariance = (sigmas[:, None, None, None] ** 2) * signal + (
+        noises[None, :, None, None] ** 2
+    ) * np.eye(2)
     log_likelihood = -0.5 * (
-        np.einsum("abij,ji->ab", inverse, scatter) + len(shifts) * np.log(np.linalg.det(covariance))
+        np.einsum("abij,ji->ab", np.linalg.inv(covariance), scatter)
+        + count * np.log(np.linalg.det(covariance))
     )
     best_sigma, best_noise = np.unravel_index(np.argmax(log_likelihood), log_likelihood.shape)
-    return {"sigma": float(grid[best_sigma]), "noise": float(grid[best_noise])}
+    return float(sigmas[best_sigma]), float(noises[best_noise])

@@ -196,7 +196,7 @@ def test_stage_writes_both_stores_and_metrics(raw_root: Path, tmp_path: Path) ->
     assert recognition["regenerated"]["lighting"]["gain"]["median"] == pytest.approx(1.0)
     reports = tmp_path / "reports"
     assert (reports / "recognition.json").is_file()
-    assert (reports / "recognition" / "variants_published_vs_regenerated.png").is_file()
+    assert (reports / "recognition" / "variants_published_vs_regenerated.jpg").is_file()
 
 
 def test_same_seed_same_images_other_seed_other_lighting(raw_root: Path, tmp_path: Path) -> None:

@@ -362,11 +362,33 @@ def _mosaic(images: Sequence[np.ndarray], columns: int, scale: float = 0.5) -> n
     return np.vstack(rows)
 
 
-def _write_png(path: Path, image: np.ndarray) -> None:
+def _plot_lighting(path: Path, published: pd.DataFrame, regenerated: pd.DataFrame) -> None:
+    """Histograms of the lit variants' colour change against their partner, theirs and ours."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    columns = (("gain", "gain (1 = plain shift)"), ("brightness", "mean brightness change"),
+               ("saturated", "fraction of pixels at 0 or 255"))  # fmt: skip
+    figure, axes = plt.subplots(1, len(columns), figsize=(12, 3.2))
+    for axis, (column, title) in zip(axes, columns, strict=True):
+        values = [published[column].dropna(), regenerated[column].dropna()]
+        axis.hist(values, bins=40, label=["published", "regenerated"], histtype="step")
+        axis.set_title(title)
+    axes[0].legend()
+    figure.tight_layout()
     with atomic_path(path) as tmp:
-        ok, encoded = cv2.imencode(".png", image)
+        figure.savefig(tmp, format="png", dpi=90)
+    plt.close(figure)
+
+
+def _write_jpeg(path: Path, image: np.ndarray) -> None:
+    # JPEG: photo mosaics are ten times smaller than as PNG, and these figures live in git.
+    with atomic_path(path) as tmp:
+        ok, encoded = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, 90])
         if not ok:
-            raise ValueError(f"{path}: PNG encoding failed")
+            raise ValueError(f"{path}: JPEG encoding failed")
         tmp.write_bytes(encoded.tobytes())
 
 
@@ -455,19 +477,19 @@ def _write_panels(
     duplicates: pd.DataFrame,
     originals: Mapping[tuple[int, int], np.ndarray],
 ) -> None:
-    """PNG panels: one original's variants (theirs above ours) and each duplicate pair."""
+    """JPEG panels: one original's variants (theirs above ours) and each duplicate pair."""
     first = published.index[(published.index["cls"] == 0) & (published.index["original"] == 0)]
     theirs = [published.get(i, "image") for i in first.index]
     ours = [regenerated.get(i, "image") for i in first.index if i < len(regenerated)]
-    _write_png(report_dir / "variants_published_vs_regenerated.png",
+    _write_jpeg(report_dir / "variants_published_vs_regenerated.jpg",
                np.vstack([_mosaic(theirs, 8, 0.35), _mosaic(ours, 8, 0.35)]))  # fmt: skip
     for row in duplicates.itertuples():
         pair = [originals[row.cls_a, row.original_a], originals[row.cls_b, row.original_b]]
         if pair[0].shape == pair[1].shape:
             difference = np.clip(np.abs(pair[0].astype(np.int16) - pair[1]) * 4, 0, 255)
             pair.append(difference.astype(np.uint8))
-        name = f"duplicate_{row.cls_a}_{row.original_a}_vs_{row.cls_b}_{row.original_b}.png"
-        _write_png(report_dir / name, _mosaic(pair, len(pair), scale=1.0))
+        name = f"duplicate_{row.cls_a}_{row.original_a}_vs_{row.cls_b}_{row.original_b}.jpg"
+        _write_jpeg(report_dir / name, _mosaic(pair, len(pair), scale=1.0))
 
 
 def _metadata(sample: int, cls: int, group: int, variant: Variant) -> dict[str, Any]:
@@ -501,7 +523,7 @@ def build_recognition_sets(
         Store folders (index columns sample, cls, group, original, variant, angle, mirror, pca,
         height, width; field image ``(H, W, 3)`` uint8 BGR).
     report_dir : Path, keyword-only
-        Receives duplicates.csv, closeness.csv and PNG panels.
+        Receives duplicates.csv, closeness.csv and figures.
 
     Returns
     -------
@@ -549,8 +571,13 @@ def build_recognition_sets(
         _regenerated_samples(raw, originals, groups, lighting, closeness, cfg=cfg, seed=seed),
     )
     table = pd.DataFrame(closeness)
-    table.to_csv(report_dir / "closeness.csv", index=False)
+    table.to_csv(report_dir / "closeness.csv", index=False, float_format="%.5g")
     _write_panels(report_dir, published, regenerated, duplicates, originals)
+    _plot_lighting(
+        report_dir / "lighting_published_vs_regenerated.png",
+        pd.DataFrame(published_lighting),
+        table[table["pca"] == 1],
+    )
     metrics = {
         "published": {
             "samples": len(published),

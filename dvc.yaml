@@ -48,6 +48,139 @@ stages:
       - ${paths.augment_reports}/recognition.json:
           cache: false
 
+  segment_proposed:
+    cmd: python stages/segment_proposed.py --params params.yaml
+    deps:
+      - stages/segment_proposed.py
+      - src/rsn/segmentation/proposed.py
+      - src/rsn/imagestore.py
+      - src/rsn/seeding.py
+      - src/rsn/segmentation/frames.py
+      - src/rsn/segmentation/folds.py
+      - src/rsn/segmentation/mayo.py
+      - src/rsn/segmentation/patches.py
+      - src/rsn/segmentation/patch_features.py
+      - src/rsn/segmentation/codebook.py
+      - src/rsn/segmentation/backprojection.py
+      - src/rsn/segmentation/evaluation.py
+      - ${paths.segmentation_set}
+    params:
+      - seed
+      - segmentation.folds
+      - segmentation.n_jobs
+      - segmentation.mayo
+      - segmentation.patches
+      - segmentation.codebook
+      - segmentation.baselines.frames_per_original
+    outs:
+      - ${paths.segmentation_proposed}
+      - ${paths.segmentation_reports}/proposed.json:
+          cache: false
+
+  segment_grabcut:
+    cmd: python stages/segment_grabcut.py --params params.yaml
+    deps:
+      - stages/segment_grabcut.py
+      - src/rsn/segmentation/baseline_runs.py
+      - src/rsn/segmentation/baselines.py
+      - src/rsn/imagestore.py
+      - src/rsn/seeding.py
+      - src/rsn/segmentation/frames.py
+      - src/rsn/segmentation/folds.py
+      - src/rsn/segmentation/mayo.py
+      - ${paths.segmentation_set}
+    params:
+      - seed
+      - segmentation.folds
+      - segmentation.n_jobs
+      - segmentation.mayo
+      - segmentation.baselines.frames_per_original
+      - segmentation.baselines.scale
+      - segmentation.baselines.examples
+      - segmentation.baselines.grabcut
+    outs:
+      - ${paths.segmentation_grabcut}
+      - ${paths.segmentation_reports}/grabcut.json:
+          cache: false
+
+  segment_snake:
+    cmd: python stages/segment_snake.py --params params.yaml
+    deps:
+      - stages/segment_snake.py
+      - src/rsn/segmentation/baseline_runs.py
+      - src/rsn/segmentation/baselines.py
+      - src/rsn/imagestore.py
+      - src/rsn/seeding.py
+      - src/rsn/segmentation/frames.py
+      - src/rsn/segmentation/folds.py
+      - src/rsn/segmentation/mayo.py
+      - ${paths.segmentation_set}
+    params:
+      - seed
+      - segmentation.folds
+      - segmentation.n_jobs
+      - segmentation.mayo
+      - segmentation.baselines.frames_per_original
+      - segmentation.baselines.scale
+      - segmentation.baselines.examples
+      - segmentation.baselines.snake
+    outs:
+      - ${paths.segmentation_snake}
+      - ${paths.segmentation_reports}/snake.json:
+          cache: false
+
+  segment_report:
+    cmd: python stages/segment_report.py --params params.yaml
+    deps:
+      - stages/segment_report.py
+      - src/rsn/segmentation/report.py
+      - src/rsn/segmentation/figures.py
+      - src/rsn/segmentation/evaluation.py
+      - src/rsn/segmentation/backprojection.py
+      - src/rsn/segmentation/codebook.py
+      - src/rsn/segmentation/proposed.py
+      - src/rsn/imagestore.py
+      - src/rsn/seeding.py
+      - src/rsn/segmentation/frames.py
+      - src/rsn/segmentation/folds.py
+      - src/rsn/segmentation/mayo.py
+      - ${paths.segmentation_set}
+      - ${paths.segmentation_proposed}
+      - ${paths.segmentation_grabcut}
+      - ${paths.segmentation_snake}
+      - ${paths.segmentation_reports}/proposed.json
+    params:
+      - seed
+      - segmentation
+    outs:
+      - ${paths.segmentation_reports}/metrics.json:
+          cache: false
+      - ${paths.segmentation_reports}/pr:
+          cache: false
+      - ${paths.segmentation_reports}/figures:
+          cache: false
+
 metrics:
   - ${paths.augment_reports}/segmentation.json
   - ${paths.augment_reports}/recognition.json
+  - ${paths.segmentation_reports}/metrics.json
+
+plots:
+  - segmentation PR curves (grouped):
+      template: simple
+      x: recall
+      y:
+        reports/segmentation/pr/grouped_proposed.csv: precision
+        reports/segmentation/pr/grouped_grabcut.csv: precision
+        reports/segmentation/pr/grouped_snake.csv: precision
+      x_label: recall
+      y_label: precision
+  - segmentation PR curves (ungrouped):
+      template: simple
+      x: recall
+      y:
+        reports/segmentation/pr/ungrouped_proposed.csv: precision
+        reports/segmentation/pr/ungrouped_grabcut.csv: precision
+        reports/segmentation/pr/ungrouped_snake.csv: precision
+      x_label: recall
+      y_label: precision

@@ -9,6 +9,9 @@ paths:
   recognition_regenerated: data/augmented/recognition_regenerated
   augment_reports: reports/augment
   segmentation: data/segmentation
+  segmentation_proposed: data/segmentation/proposed
+  segmentation_grabcut: data/segmentation/grabcut
+  segmentation_snake: data/segmentation/snake
   segmentation_reports: reports/segmentation
   grasp: data/grasp
   grasp_reports: reports/grasp
@@ -67,10 +70,108 @@ augment:
       cross_class: 0.95
 segmentation:
   folds: 10
+  splits:
+  - grouped
+  - ungrouped
+  n_jobs: 2
+  mayo:
+    threshold: otsu
+    min_area_fraction: 0.05
+  patches:
+    size: 16
+    per_class: 100
+  codebook:
+    components: 10
+    covariance_type: diag
+    reg_covar: 0.001
+    max_iter: 200
+    fit_patches: 12000
+    epsilon: 1.0e-09
+  baselines:
+    frames_per_original: 1
+    scale: 0.5
+    examples: 4
+    grabcut:
+      iterations: 3
+      seed_radii:
+      - 4
+      - 8
+      - 16
+      - 24
+      - 32
+      - 40
+      - 48
+    snake:
+      seed_radius: 16
+      smoothing: 1
+      balloon: 1
+      alpha: 100.0
+      sigma: 3.0
+      checkpoints:
+      - 5
+      - 10
+      - 20
+      - 30
+      - 40
+      - 60
+      - 80
+      - 120
+  report:
+    plot_points: 200
+    examples: 4
 grasp:
   trials_per_instrument: 10
 recognition:
+  classes:
+  - scalpel
+  - retractor
+  - scissors
+  - babcock_forceps
+  - hemostat
   folds: 5
+  n_jobs: 2
+  background:
+    ring_px: 6
+    var_threshold: 30
+    smooth_px: 7
+  roi:
+    min_area_px: 300
+    blob_fraction: 0.25
+    group_px: 11
+    margin_px: 2
+  hog:
+    canvas_hw:
+    - 228
+    - 296
+    size_wh:
+    - 72
+    - 56
+    cell_px: 8
+    block_cells: 2
+    bins: 9
+  efd:
+    order: 3
+  roi_hog:
+    size_wh:
+    - 24
+    - 48
+    cell_px: 8
+    block_cells: 2
+    bins: 9
+  classifiers:
+  - linear_svm
+  - rbf_svm
+  - decision_tree
+  - random_forest
+  - adaboost
+  search:
+    outer_fold: 0
+    validation_fraction: 0.25
+    classifier: rbf_svm
+    features:
+    - hog
+    - efd
+    - roi_hog
 report:
   title: 'Finding a Needle in a Haystack: the paper''s numbers beside ours'
   experiments:

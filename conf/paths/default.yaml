@@ -12,6 +12,9 @@ recognition_regenerated: ${.augmented}/recognition_regenerated
 augment_reports: ${.reports}/augment
 # segmentation
 segmentation: ${.data}/segmentation
+segmentation_proposed: ${.segmentation}/proposed
+segmentation_grabcut: ${.segmentation}/grabcut
+segmentation_snake: ${.segmentation}/snake
 segmentation_reports: ${.reports}/segmentation
 # grasp
 grasp: ${.data}/grasp

@@ -10,6 +10,17 @@ augment:
     originals_per_class: 4
 segmentation:
   folds: 2
+  patches:
+    per_class: 40
+  baselines:
+    frames_per_original: 1
+    examples: 2
+    grabcut:
+      seed_radii: [8, 24, 40]
+    snake:
+      checkpoints: [10, 30, 60]
+  report:
+    examples: 2
 grasp:
   trials_per_instrument: 2
 recognition:

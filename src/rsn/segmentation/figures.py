@@ -1,0 +1,133 @@
+"""Figures 4, 5 and 11 of the paper, and a grid of example segmentations."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import cv2
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from rsn.io import atomic_path  # noqa: E402
+from rsn.segmentation.codebook import Codebook  # noqa: E402
+from rsn.segmentation.evaluation import PRCurve, best_point, pr_auc  # noqa: E402
+
+METHOD_LABELS = {"proposed": "proposed", "grabcut": "grabCut", "snake": "snake"}
+METHOD_COLORS = {"proposed": "tab:blue", "grabcut": "tab:orange", "snake": "tab:green"}
+
+
+def _save(figure: plt.Figure, path: Path) -> Path:
+    with atomic_path(path) as tmp:
+        figure.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+    plt.close(figure)
+    return path
+
+
+def _rgb(color: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(np.ascontiguousarray(color), cv2.COLOR_BGR2RGB)
+
+
+def figure4(
+    depth: np.ndarray, foreground: np.ndarray, mayo: np.ndarray, truth: np.ndarray, path: Path
+) -> Path:
+    """Figure 4: raw depth, Otsu mask M_fg, mayo mask M_mayo (and the authors' mask)."""
+    figure, axes = plt.subplots(1, 4, figsize=(14, 2.8))
+    panels = [
+        (depth, "depth $I_D$"),
+        (foreground, "Otsu $M_{fg}$"),
+        (mayo, "$M_{mayo}$ (most rectangular contour)"),
+        (truth, "authors' mayo mask"),
+    ]
+    for axis, (image, title) in zip(axes, panels, strict=True):
+        axis.imshow(image, cmap="gray")
+        axis.set_title(title, fontsize=9)
+        axis.axis("off")
+    return _save(figure, path)
+
+
+def figure5(foreground: Codebook, background: Codebook, path: Path) -> Path:
+    """Figure 5: each codebook entry's mean patch, weight and hue-saturation histogram."""
+    components = len(foreground.weights)
+    figure, axes = plt.subplots(4, components, figsize=(1.3 * components, 5.6))
+    for row, (book, name, edge) in enumerate(
+        ((foreground, "foreground", "cyan"), (background, "background", "red"))
+    ):
+        order = np.argsort(-book.weights)
+        for column, k in enumerate(order):
+            patch_axis, hist_axis = axes[2 * row, column], axes[2 * row + 1, column]
+            patch_axis.imshow(_rgb(book.mean_patches[k]))
+            patch_axis.set_xticks([])
+            patch_axis.set_yticks([])
+            for spine in patch_axis.spines.values():
+                spine.set_color(edge)
+                spine.set_linewidth(3)
+            patch_axis.set_title(f"w={book.weights[k]:.2f}", fontsize=8)
+            hist_axis.imshow(np.log1p(1e4 * book.histograms[k]), cmap="magma", origin="lower")
+            hist_axis.axis("off")
+        axes[2 * row, 0].set_ylabel(name, fontsize=8)
+    figure.suptitle(
+        "Codebook clusters: mean patch (border: cyan foreground, red background), "
+        "weight, hue (rows) x saturation (columns) histogram",
+        fontsize=9,
+    )
+    return _save(figure, path)
+
+
+def figure11(curves: Mapping[str, Mapping[str, PRCurve]], path: Path) -> Path:
+    """Figure 11: PR curves per split, AUC and max F1 in the legend, a star at each max F1."""
+    figure, axes = plt.subplots(1, len(curves), figsize=(5.2 * len(curves), 4.4), squeeze=False)
+    for axis, (split, methods) in zip(axes[0], curves.items(), strict=True):
+        for method, curve in methods.items():
+            best = best_point(curve)
+            order = np.argsort(curve.recall, kind="stable")
+            style = "-" if method == "proposed" else "o-"
+            axis.plot(
+                curve.recall[order],
+                curve.precision[order],
+                style,
+                markersize=3,
+                color=METHOD_COLORS[method],
+                label=(
+                    f"{METHOD_LABELS[method]} "
+                    f"(AUC {pr_auc(curve):.2f}, max F1 {best['max_f1']:.2f})"
+                ),
+            )
+            axis.plot(
+                best["recall"], best["precision"], "*", markersize=14, color=METHOD_COLORS[method]
+            )
+        axis.set_xlim(0, 1)
+        axis.set_ylim(0, 1.02)
+        axis.set_xlabel("recall")
+        axis.set_ylabel("precision")
+        axis.set_title(f"{split} 10-fold cross-validation" if len(curves) > 1 else split)
+        axis.grid(alpha=0.3)
+        axis.legend(loc="lower left", fontsize=8)
+    return _save(figure, path)
+
+
+def example_grid(
+    rows: Sequence[Mapping[str, np.ndarray]], titles: Sequence[str], path: Path
+) -> Path:
+    """Example segmentations: each row a frame; columns colour, ground truth and each method's mask.
+
+    Each row maps a column title to a BGR image or a boolean mask.
+    """
+    columns = list(rows[0])
+    figure, axes = plt.subplots(
+        len(rows), len(columns), figsize=(2.6 * len(columns), 1.9 * len(rows)), squeeze=False
+    )
+    for r, (row, title) in enumerate(zip(rows, titles, strict=True)):
+        for c, column in enumerate(columns):
+            image = row[column]
+            axis = axes[r, c]
+            axis.imshow(_rgb(image) if image.ndim == 3 else image, cmap="gray")
+            axis.set_xticks([])
+            axis.set_yticks([])
+            if r == 0:
+                axis.set_title(column, fontsize=9)
+        axes[r, 0].set_ylabel(title, fontsize=8)
+    return _save(figure, path)

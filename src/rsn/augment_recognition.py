@@ -16,10 +16,12 @@ Geometry of the authors' variants (measured)
 * Rotation counter-clockwise by the angle about the integer centre ``(W // 2, H // 2)``
   (OpenCV's ``getRotationMatrix2D``), bilinear, into the original's own ``W x H`` canvas
   (corners cut off); the uncovered area filled with the original's mean colour, truncated to
-  integers. Our transform of variant 0 matches their variants to a mean absolute difference of
-  ~0.6 grey levels, below the ~0.7 of re-encoding alone (the mirror-only variant); the exact
-  pixel centre ``((W - 1) / 2, (H - 1) / 2)`` is measurably worse (a 180-degree turn then
-  shifts by one pixel on even sides). ``centre: exact`` in the config selects it anyway.
+  integers (250 of the 300 fill channels equal the truncated mean of the decoded variant 0, the
+  other 50 differ by 1: theirs was the mean before JPEG encoding). Our transform of variant 0
+  matches their variants to a mean absolute difference of ~0.66 grey levels, below the ~0.74
+  of re-encoding alone (the mirror-only variant); the exact pixel centre
+  ``((W - 1) / 2, (H - 1) / 2)`` is measurably worse (a 180-degree turn then shifts by one
+  pixel on even sides). ``centre: exact`` in the config selects it anyway.
 * Mirroring is a horizontal flip after the rotation. ``flip(rotate(I, a))`` equals
   ``rotate(flip(I), -a)``, so "rotated, then mirrored" and "mirrored, then rotated the other
   way" are the same images: the published pixels cannot tell the order, and need not.
@@ -31,14 +33,25 @@ Duplicate originals
 The camera and the cloth never moved within a class, so the background is the same in all
 originals of a class and only the instrument differs. Two originals are duplicates when their
 instrument masks (pixels far from the per-pixel median of the class's 20 originals, even when
-fewer are used) overlap with IoU >= ``iou`` after
-the best translation of at most ``max_shift`` pixels. Across classes (different sizes and
+fewer are used) overlap with IoU >= ``iou`` after the best translation of at most
+``max_shift`` pixels. Across classes (different sizes and
 crops) two originals are duplicates when their grey thumbnails correlate >= ``cross_class``.
 The published set has two byte-identical pairs (scalpel 13 = 14, Babcock 12 = 13) and one
 near-identical pair (scissors 2 and 13: the same pose moved by ~11 px, IoU 0.91); the next
 closest pair has IoU 0.60, and no two classes correlate above ~0.65. Allowing rotations too
 gives a continuum of similar but distinct layouts (no gap), so those are kept apart.
 Duplicates share one ``group`` (the smallest ``cls * 20 + original`` among them).
+
+Regenerated set
+---------------
+From each original (the decoded variant 0) by the recipe of the config (default: the paper's
+8 angles x mirror x PCA lighting, in the published variant order, so ``variant`` means the same
+in both stores). Eq. 7's eigen-decomposition is of the pixels of all originals in use; PCA
+variant ``v`` of ``(cls, original)`` draws ``alpha ~ N(0, pca_sigma)`` from
+``rng(seed, "pca_lighting", cls, original, v)``. Images are stored losslessly (no JPEG). With
+the paper's clip-to-[0, 255] (``pca_rescale: false``), the ~55-grey-level spread of the main
+shift saturates a good part of a bright image in a tenth of the lit variants; with
+``pca_rescale: true`` the lit variants' colour statistics match the published ones.
 """
 
 from __future__ import annotations

@@ -229,6 +229,9 @@ def test_corrupt_image_is_an_error_naming_it(raw_root: Path, tmp_path: Path) -> 
     with pytest.raises(ValueError, match=r"3_17\.jpg: corrupt or unreadable image"):
         run_recognition(cfg)
     assert not (tmp_path / "published").exists()
+    cfg.augment.recognition.originals_per_class = 21
+    with pytest.raises(ValueError, match=r"originals_per_class: 21 not in 1\.\.20"):
+        run_recognition(cfg)
 
 
 @pytest.mark.slow
@@ -240,3 +243,11 @@ def test_full_build_metrics(raw_root: Path, tmp_path: Path) -> None:
     assert recognition["regenerated_vs_published"]["geometric"]["mad"]["max"] < 1.0
     assert 0.09 < recognition["published"]["lighting"]["alpha_sigma"] < 0.14
     assert 0.09 < recognition["regenerated"]["lighting"]["alpha_sigma"] < 0.11
+
+
+def test_unknown_geometry_options_are_errors_naming_the_key() -> None:
+    image = np.zeros((5, 7, 3), np.uint8)
+    with pytest.raises(ValueError, match=r"augment\.recognition\.fill: 'grey'"):
+        transform(image, 45, False, fill="grey")
+    with pytest.raises(ValueError, match=r"augment\.recognition\.centre: 'middle'"):
+        transform(image, 45, False, centre="middle")

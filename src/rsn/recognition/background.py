@@ -17,8 +17,6 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-# MOG2 marks shadows with this value and the foreground with 255.
-_SHADOW = 127
 # OpenCV clamps the mixture's variances to this range (its defaults); the initial variance too.
 _VAR_MIN, _VAR_MAX = 4.0, 75.0
 # Ring pixels farther than this many robust standard deviations from the first fit are outliers.
@@ -57,9 +55,11 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int) -> tuple[np.ndarray, flo
     spread = 1.4826 * np.median(distance) + 1e-6
     inliers = distance <= _OUTLIER_SIGMAS * spread
     coefficients, residual = _fit(design[inliers], colours[inliers])
-    grid_y, grid_x = np.mgrid[0:height, 0:width]
-    field = _quadratic_design(grid_x.ravel(), grid_y.ravel(), width, height) @ coefficients
-    frame = np.clip(np.rint(field), 0, 255).astype(np.uint8).reshape(height, width, 3)
+    u = _unit(np.arange(width), width)[None, :, None]
+    v = _unit(np.arange(height), height)[:, None, None]
+    c = coefficients[:, None, None, :]
+    field = c[0] + c[1] * u + c[2] * v + c[3] * u * u + c[4] * u * v + c[5] * v * v
+    frame = np.clip(np.rint(field), 0, 255).astype(np.uint8)
     return frame, float(np.mean(residual**2))
 
 
@@ -81,10 +81,16 @@ def fit_background(
     -------
     cv2.BackgroundSubtractorMOG2
         Trained on the reconstructed empty frame only; apply it with ``learningRate=0``.
+
+    Notes
+    -----
+    MOG2's shadow detection is off: it takes a pixel of the pad's chromaticity that is darker
+    than the pad for shadow, and that is exactly what the instruments' grey steel parts look like
+    (they would be cut out of the foreground); the pad's own shadows are faint.
     """
     frame, variance = empty_pad_frame(image, ring_px=ring_px)
     model = cv2.createBackgroundSubtractorMOG2(
-        history=1, varThreshold=var_threshold, detectShadows=True
+        history=1, varThreshold=var_threshold, detectShadows=False
     )
     model.setVarInit(float(np.clip(variance, _VAR_MIN, _VAR_MAX)))
     model.apply(frame, learningRate=1.0)
@@ -94,7 +100,7 @@ def fit_background(
 def foreground_mask(
     model: cv2.BackgroundSubtractorMOG2, image: np.ndarray, *, smooth_px: int
 ) -> np.ndarray:
-    """Foreground of `image` under the background `model`, shadows excluded.
+    """Foreground of `image` under the background `model`.
 
     Parameters
     ----------
@@ -111,8 +117,7 @@ def foreground_mask(
     (H, W) uint8
         255 on the foreground, 0 elsewhere.
     """
-    raw = model.apply(image, learningRate=0.0)
-    mask = np.where(raw > _SHADOW, 255, 0).astype(np.uint8)
+    mask = model.apply(image, learningRate=0.0)
     if smooth_px > 1:
         kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (smooth_px, smooth_px))
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
@@ -120,12 +125,18 @@ def foreground_mask(
     return mask
 
 
+def _unit(coordinate: np.ndarray, size: int) -> np.ndarray:
+    # Pixel coordinates mapped onto [-1, 1], so the fit is conditioned alike at any size.
+    return coordinate * (2.0 / max(size - 1, 1)) - 1.0
+
+
 def _quadratic_design(xs: np.ndarray, ys: np.ndarray, width: int, height: int) -> np.ndarray:
-    u = xs * (2.0 / max(width - 1, 1)) - 1.0
-    v = ys * (2.0 / max(height - 1, 1)) - 1.0
+    u, v = _unit(xs, width), _unit(ys, height)
     return np.stack([np.ones_like(u), u, v, u * u, u * v, v * v], axis=1)
 
 
 def _fit(design: np.ndarray, colours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    coefficients, *_ = np.linalg.lstsq(design, colours, rcond=None)
+    # Normal equations: the 6x6 system is well conditioned on [-1, 1] coordinates, and LAPACK's
+    # least-squares driver costs milliseconds of thread start-up on this tiny problem.
+    coefficients = np.linalg.solve(design.T @ design, design.T @ colours)
     return coefficients, colours - design @ coefficients

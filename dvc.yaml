@@ -34,8 +34,10 @@ stages:
       - stages/augment_recognition.py
       - src/rsn/augment.py
       - src/rsn/augment_recognition.py
+      - src/rsn/augment_segmentation.py
       - src/rsn/pca_lighting.py
       - src/rsn/imagestore.py
+      - src/rsn/seeding.py
       - ${paths.raw}
     params:
       - seed

@@ -14,7 +14,15 @@ paths:
   segmentation_snake: data/segmentation/snake
   segmentation_reports: reports/segmentation
   grasp: data/grasp
+  grasp_traces: data/grasp/traces
+  grasp_trials: data/grasp/trials.csv
+  grasp_validation: data/grasp/sigma_validation.csv
   grasp_reports: reports/grasp
+  grasp_sigma: reports/grasp/sigma.json
+  grasp_simulation: reports/grasp/simulation.json
+  grasp_metrics: reports/grasp/metrics.json
+  grasp_pose: reports/grasp/pose.json
+  grasp_figures: reports/grasp/figures
   recognition: data/recognition
   recognition_reports: reports/recognition
   report_html: reports/index.html
@@ -60,7 +68,7 @@ augment:
     - scissors
     - babcock_forceps
     - hemostat
-    pca_rescale: false
+    pca_rescale: true
     fill: mean
     centre: integer
     duplicates:
@@ -70,9 +78,6 @@ augment:
       cross_class: 0.95
 segmentation:
   folds: 10
-  splits:
-  - grouped
-  - ungrouped
   n_jobs: 2
   mayo:
     threshold: otsu
@@ -121,6 +126,79 @@ segmentation:
     examples: 4
 grasp:
   trials_per_instrument: 10
+  protocols:
+  - olg
+  - rg
+  source: sim
+  logs: null
+  n_jobs: 2
+  standing_fraction: 0.4
+  settle_s: 0.6
+  validation:
+    scenes: 60
+  rig:
+    time_step: 0.0020833333333333333
+    sample_hz: 5
+    disc_radius: 0.01
+    disc_thickness: 0.01
+    disc_mass: 0.12
+    sensor_radius: 0.008
+    sensor_preload: 2.0
+    sensor_gain_spread: 0.1
+    sensor_noise: 0.01
+    wrist_max_force: 6.0
+    magnet_force: 20.0
+    magnet_gap_scale: 0.001
+    magnet_range: 0.015
+    magnet_rings:
+    - 6
+    - 12
+    saturation_thickness: 0.004
+  calibration:
+    tilt_deg: 20
+    press_mm: 3
+  camera:
+    roi:
+    - 0.26
+    - 0.17
+    resolution: 0.001
+    depth_offset: 128
+    depth_levels_per_mm: 1.0
+    depth_noise: 1.0
+  pose:
+    hough:
+      canny_low: 20
+      canny_high: 60
+      hough_threshold: 15
+      min_line_length: 15
+      max_line_gap: 3
+      angle_bin_deg: 10
+    inset_mm: 5
+    slope_window_mm: 8
+    max_tilt_deg: 70
+  noise:
+    position_mm: 2.0
+    angle_deg: 3.0
+  control:
+    standoff_mm: 20
+    approach_mm_s: 15
+    press_mm: 3
+    overtravel_mm: 12
+    contact_threshold: 0.5
+    theta_r_deg: 0
+    tolerance_deg: 6
+    gain: 1.0
+    gain_decay: 0.5
+    max_corrections: 6
+    retreat_mm: 4
+    move_s: 0.6
+    lift_mm: 60
+    lift_s: 0.8
+    transfer_s: 1.2
+    release_height_mm: 25
+  figure:
+    original: 1
+    pile: 1
 recognition:
   classes:
   - scalpel
@@ -141,8 +219,8 @@ recognition:
     margin_px: 2
   hog:
     canvas_hw:
-    - 228
-    - 296
+    - 216
+    - 280
     size_wh:
     - 72
     - 56

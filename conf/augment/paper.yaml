@@ -20,9 +20,11 @@ recognition:
   # X of X_Y.jpg; the dataset names none: read off the pictures (3 has Babcock's round
   # fenestrated jaws, 4 a hemostat's pointed ones).
   class_names: [scalpel, retractor, scissors, babcock_forceps, hemostat]
-  # Eq. 7 output. false: shift, round and clip to [0, 255] (the paper, Krizhevsky et al.).
-  # true: min-max stretch the shifted image to [0, 255], as the authors' published files are.
-  pca_rescale: false
+  # Eq. 7 output. true: min-max stretch the shifted image to [0, 255], as the authors'
+  # published files are (measured: gain 1.13/1.42/1.70 at q10/median/q90, theirs 1.13/1.42/1.68).
+  # false: shift, round and clip (the paper's text read literally): with the eigenvalues of
+  # [0, 255] pixels, about a tenth of the lit images then come out half white.
+  pca_rescale: true
   # Rotation geometry, matched to the authors' variants (rsn.augment_recognition docstring):
   # fill "mean" = the original's mean colour (theirs) or "black"; centre "integer" =
   # (W // 2, H // 2) (theirs) or "exact" = ((W - 1) / 2, (H - 1) / 2).

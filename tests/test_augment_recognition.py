@@ -193,7 +193,11 @@ def test_stage_writes_both_stores_and_metrics(raw_root: Path, tmp_path: Path) ->
     recognition = result["metrics"]["recognition"]
     assert recognition["duplicate_originals"] == 0
     assert recognition["regenerated_vs_published"]["geometric"]["mad"]["max"] < 1.0
-    assert recognition["regenerated"]["lighting"]["gain"]["median"] == pytest.approx(1.0)
+    # The min-max stretch (pca_rescale, the default) gives the authors' gain; clipping gives 1.
+    gains = [
+        recognition[name]["lighting"]["gain"]["median"] for name in ("published", "regenerated")
+    ]
+    assert gains[0] > 1.1 and gains[1] == pytest.approx(gains[0], abs=0.2)
     reports = tmp_path / "reports"
     assert (reports / "recognition.json").is_file()
     assert (reports / "recognition" / "variants_published_vs_regenerated.jpg").is_file()

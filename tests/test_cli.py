@@ -47,7 +47,9 @@ def test_params_mode_reads_the_file_and_applies_overrides(tmp_path: Path) -> Non
     assert done.returncode == 0, done.stderr
     assert (tmp_path / "raw/LICENSE").read_text() == "GPL"
 
-    failed = _run(["--params", "params.yaml", f"dataset.sources=[{tmp_path / 'none.zip'}]"], tmp_path)
+    failed = _run(
+        ["--params", "params.yaml", f"dataset.sources=[{tmp_path / 'none.zip'}]"], tmp_path
+    )
     assert failed.returncode != 0
     last = failed.stderr.strip().splitlines()[-1]
     assert last.startswith("download: error: no dataset source could be read")

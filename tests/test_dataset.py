@@ -32,7 +32,11 @@ def test_the_real_mirror_unpacks_to_exactly_the_manifest(raw_root: Path) -> None
 def test_unreachable_sources_fail_fast_with_every_reason(tmp_path: Path) -> None:
     start = time.monotonic()
     with pytest.raises(DatasetError) as error:
-        fetch(["http://127.0.0.1:9/none.zip", str(tmp_path / "missing.zip")], tmp_path / "o", timeout_s=2)
+        fetch(
+            ["http://127.0.0.1:9/none.zip", str(tmp_path / "missing.zip")],
+            tmp_path / "o",
+            timeout_s=2,
+        )
     assert time.monotonic() - start < 5
     assert "127.0.0.1:9" in str(error.value) and "missing.zip" in str(error.value)
 
@@ -56,7 +60,9 @@ def test_environment_variable_replaces_the_local_mirror() -> None:
     "member, reason",
     [("../evil.txt", "escapes"), ("/etc/evil", "absolute"), ("a\\..\\b", "escapes")],
 )
-def test_unsafe_members_are_refused_before_writing(tmp_path: Path, member: str, reason: str) -> None:
+def test_unsafe_members_are_refused_before_writing(
+    tmp_path: Path, member: str, reason: str
+) -> None:
     archive = _zip(tmp_path / "bad.zip", {"ok.txt": b"1", member: b"2"}, top="")
     out = tmp_path / "out"
     out.mkdir()

@@ -23,7 +23,9 @@ def _xml(path: Path, objects: str, rows: int = 20, cols: int = 30) -> Path:
 
 def _object(name: str, points: list[tuple[int, int]], deleted: int = 0) -> str:
     pts = "".join(f"<pt><x>{x}</x><y>{y}</y></pt>" for x, y in points)
-    return f"<object><name>{name}</name><deleted>{deleted}</deleted><polygon>{pts}</polygon></object>"
+    return (
+        f"<object><name>{name}</name><deleted>{deleted}</deleted><polygon>{pts}</polygon></object>"
+    )
 
 
 def test_rectangle_fills_exactly_its_pixels_and_later_piles_win(tmp_path: Path) -> None:

@@ -66,7 +66,9 @@ def test_figures_are_embedded_and_a_missing_one_is_an_error(tmp_path: Path) -> N
     _write_metrics(cfg, np.random.default_rng(4))
     png = tmp_path / "f.png"
     png.write_bytes(b"\x89PNG\r\n\x1a\n fake")
-    cfg.report.figures = [{"number": 4, "title": "t", "caption": "c", "config": "x", "path": str(png)}]
+    cfg.report.figures = [
+        {"number": 4, "title": "t", "caption": "c", "config": "x", "path": str(png)}
+    ]
     run(cfg)
     assert "data:image/png;base64," in Path(cfg.paths.report_html).read_text()
     assert "![Figure 4](../f.png)" in Path(cfg.paths.report_md).read_text()

@@ -89,4 +89,7 @@ def run_recognition(cfg: DictConfig) -> dict[str, Any]:
         report_dir=reports,
     )
     write_json(Path(cfg.paths.augment_reports) / "recognition.json", metrics)
-    return {"metrics": metrics, "artifacts": [reports, Path(cfg.paths.augment_reports) / "recognition.json"]}
+    return {
+        "metrics": metrics,
+        "artifacts": [reports, Path(cfg.paths.augment_reports) / "recognition.json"],
+    }

@@ -56,7 +56,6 @@ shift saturates a good part of a bright image in a tenth of the lit variants; wi
 
 from __future__ import annotations
 
-import hashlib
 import logging
 import time
 from collections.abc import Iterator, Mapping, Sequence
@@ -70,7 +69,8 @@ import pandas as pd
 from omegaconf import DictConfig
 from tqdm import tqdm
 
-from rsn.augment_segmentation import read_image
+from rsn.augment_segmentation import psnr, read_image
+from rsn.dataset import sha256_of
 from rsn.imagestore import ImageStore, write_store
 from rsn.io import atomic_path
 from rsn.pca_lighting import (
@@ -319,11 +319,6 @@ def group_ids(
     return {key: root(key)[0] * ORIGINALS_PER_CLASS + root(key)[1] for key in keys}
 
 
-def _psnr(ours: np.ndarray, theirs: np.ndarray) -> float:
-    mse = float(np.mean((ours.astype(np.float64) - theirs) ** 2))
-    return 10 * np.log10(255.0**2 / mse) if mse > 0 else float("inf")
-
-
 def _mad(ours: np.ndarray, theirs: np.ndarray) -> float:
     return float(np.abs(ours.astype(np.float64) - theirs).mean())
 
@@ -437,10 +432,6 @@ def _published_samples(
             previous = image
             yield _metadata(sample, cls, groups[cls, original], decoded), {"image": image}
             sample += 1
-
-
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def _affine_residual(ours: np.ndarray, theirs: np.ndarray) -> float:
@@ -564,8 +555,8 @@ def build_recognition_sets(
         cross_class=float(cfg.duplicates.cross_class),
     )
     byte_identical = [
-        _sha256(published_path(raw, row.cls_a, row.original_a * PUBLISHED_VARIANTS))
-        == _sha256(published_path(raw, row.cls_b, row.original_b * PUBLISHED_VARIANTS))
+        sha256_of(published_path(raw, row.cls_a, row.original_a * PUBLISHED_VARIANTS))
+        == sha256_of(published_path(raw, row.cls_b, row.original_b * PUBLISHED_VARIANTS))
         for row in duplicates.itertuples()
     ]
     duplicates["byte_identical"] = byte_identical
@@ -665,7 +656,7 @@ def _regenerated_samples(
                 if variant.pca:
                     row["affine_residual_mad"] = _affine_residual(image, theirs)
                 else:
-                    row |= {"psnr_db": _psnr(image, theirs), "mad": _mad(image, theirs)}
+                    row |= {"psnr_db": psnr(image, theirs), "mad": _mad(image, theirs)}
             closeness.append(row)
             yield row_metadata, {"image": image}
             sample += 1

@@ -96,8 +96,16 @@ def rotate(fields: dict[str, np.ndarray], angle: float) -> dict[str, np.ndarray]
     }
 
 
-def _psnr(ours: np.ndarray, theirs: np.ndarray, valid: np.ndarray) -> float:
-    mse = np.mean((ours[valid].astype(np.float64) - theirs[valid]) ** 2)
+def psnr(ours: np.ndarray, theirs: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """Peak signal-to-noise ratio (dB) of two uint8 images, over the pixels in `mask` if given.
+
+    Parameters
+    ----------
+    ours, theirs : (H, W) or (H, W, C) uint8
+    mask : (H, W) bool, optional
+    """
+    difference = ours.astype(np.float64) - theirs
+    mse = np.mean((difference[mask] if mask is not None else difference) ** 2)
     return float(10 * np.log10(255.0**2 / mse)) if mse > 0 else float("inf")
 
 
@@ -126,11 +134,13 @@ def compare_with_published(
     label = label_from_colors(read_image(folder / f"label_{index}.jpg", color=True))
     mayo = read_image(folder / f"mask_{index}.jpg", color=False) >= 128
     if color.shape != ours["color"].shape:
-        raise ValueError(f"{folder}/color_{index}.jpg: size {color.shape}, ours {ours['color'].shape}")
+        raise ValueError(
+            f"{folder}/color_{index}.jpg: size {color.shape}, ours {ours['color'].shape}"
+        )
     valid = ours["valid"] > 0
     ours_mayo = ours["mayo"] > 0
     return {
-        "color_psnr_db": _psnr(ours["color"], color, valid),
+        "color_psnr_db": psnr(ours["color"], color, valid),
         "label_mean_iou": _mean_iou(ours["label"], label),
         "mayo_iou": float((ours_mayo & mayo).sum() / max((ours_mayo | mayo).sum(), 1)),
     }

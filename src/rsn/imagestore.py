@@ -13,6 +13,7 @@ segmentation set costs milliseconds and reading one sample touches only its page
 
 from __future__ import annotations
 
+import contextlib
 import json
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -45,10 +46,14 @@ class ImageStore:
             self.index = pd.read_csv(self.path / "index.csv")
             self.fields = json.loads((self.path / "fields.json").read_text(encoding="utf-8"))
         except FileNotFoundError as error:
-            raise ValueError(f"{self.path}: not an image store ({error.filename} missing)") from None
+            raise ValueError(
+                f"{self.path}: not an image store ({error.filename} missing)"
+            ) from None
         pixels = (self.index["height"] * self.index["width"]).to_numpy(dtype=np.int64)
         self._starts = np.concatenate([[0], np.cumsum(pixels)[:-1]])
-        self._arrays = {name: np.load(self.path / f"{name}.npy", mmap_mode="r") for name in self.fields}
+        self._arrays = {
+            name: np.load(self.path / f"{name}.npy", mmap_mode="r") for name in self.fields
+        }
         for name, channels in self.fields.items():
             if self._arrays[name].size != pixels.sum() * channels:
                 raise ValueError(
@@ -92,25 +97,25 @@ def write_store(
     rows: list[dict[str, object]] = []
     channels: dict[str, int] | None = None
     with atomic_path(path, directory=True) as tmp:
-        handles = {}
-        try:
+        with contextlib.ExitStack() as files:
+            handles = {}
             for metadata, fields in samples:
                 shape = {name: _channels(name, array) for name, array in fields.items()}
                 if channels is None:
                     channels = shape
-                    handles = {name: open(tmp / f"{name}.raw", "wb") for name in channels}
+                    handles = {
+                        name: files.enter_context(open(tmp / f"{name}.raw", "wb"))
+                        for name in channels
+                    }
                 elif shape != channels:
                     raise ValueError(f"sample {metadata}: fields {shape}, expected {channels}")
-                heights_widths = {array.shape[:2] for array in fields.values()}
-                if len(heights_widths) != 1:
-                    raise ValueError(f"sample {metadata}: fields differ in size {heights_widths}")
-                (height, width) = heights_widths.pop()
+                sizes = {array.shape[:2] for array in fields.values()}
+                if len(sizes) != 1:
+                    raise ValueError(f"sample {metadata}: fields differ in size {sizes}")
+                (height, width) = sizes.pop()
                 for name, array in fields.items():
                     handles[name].write(np.ascontiguousarray(array, dtype=np.uint8).tobytes())
                 rows.append({**metadata, "height": height, "width": width})
-        finally:
-            for handle in handles.values():
-                handle.close()
         if channels is None:
             raise ValueError(f"{path}: no samples to write")
         for name in channels:
@@ -124,5 +129,7 @@ def write_store(
 
 def _channels(name: str, array: np.ndarray) -> int:
     if array.dtype != np.uint8 or array.ndim not in (2, 3):
-        raise ValueError(f"field {name!r}: expected (H, W[, C]) uint8, got {array.shape} {array.dtype}")
+        raise ValueError(
+            f"field {name!r}: expected (H, W[, C]) uint8, got {array.shape} {array.dtype}"
+        )
     return 1 if array.ndim == 2 else array.shape[2]

@@ -94,9 +94,7 @@ def read_annotation(path: str | Path) -> Annotation:
             raise ValueError(f"{path}: object {number} ({name}) has a non-numeric point") from None
         polygon = np.array(corners, dtype=np.int32).reshape(-1, 2)
         if len(np.unique(polygon, axis=0)) < 3 or cv2.contourArea(polygon) == 0:
-            raise ValueError(
-                f"{path}: object {number} ({name}) has a degenerate polygon {corners}"
-            )
+            raise ValueError(f"{path}: object {number} ({name}) has a degenerate polygon {corners}")
         piles.append(Pile(CLASS_OF_NAME[name.lower()], polygon))
     return Annotation(height, width, tuple(piles))
 

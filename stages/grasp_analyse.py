@@ -1,0 +1,7 @@
+"""DVC stage ``grasp_analyse``: see :mod:`rsn.grasp.analyse`."""
+
+from rsn.cli import stage_main
+from rsn.grasp.analyse import run
+
+if __name__ == "__main__":
+    stage_main("grasp_analyse", run)

@@ -11,7 +11,9 @@ from rsn.dataset import MIRROR_ENV, safe_extract
 
 REPO = Path(__file__).resolve().parents[1]
 MIRROR = Path(
-    os.environ.get(MIRROR_ENV, REPO.parent / "shared/datasets/Surgical-Instrument-Dataset-master.zip")
+    os.environ.get(
+        MIRROR_ENV, REPO.parent / "shared/datasets/Surgical-Instrument-Dataset-master.zip"
+    )
 )
 
 

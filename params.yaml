@@ -99,7 +99,6 @@ segmentation:
     grabcut:
       iterations: 3
       seed_radii:
-      - 4
       - 8
       - 16
       - 24
@@ -138,6 +137,7 @@ grasp:
     scenes: 60
   rig:
     time_step: 0.0020833333333333333
+    solver_iterations: 20
     sample_hz: 5
     disc_radius: 0.01
     disc_thickness: 0.01
@@ -181,7 +181,7 @@ grasp:
     angle_deg: 3.0
   control:
     standoff_mm: 20
-    approach_mm_s: 15
+    approach_mm_s: 25
     press_mm: 3
     overtravel_mm: 12
     contact_threshold: 0.5
@@ -189,7 +189,7 @@ grasp:
     tolerance_deg: 6
     gain: 1.0
     gain_decay: 0.5
-    max_corrections: 6
+    max_corrections: 4
     retreat_mm: 4
     move_s: 0.6
     lift_mm: 60
@@ -210,12 +210,14 @@ recognition:
   n_jobs: 2
   background:
     ring_px: 6
-    var_threshold: 30
+    inset_px: 4
+    var_threshold: 45
     smooth_px: 7
   roi:
     min_area_px: 300
     blob_fraction: 0.25
     group_px: 11
+    edge_band_px: 18
     margin_px: 2
   hog:
     canvas_hw:
@@ -337,11 +339,82 @@ report:
     - label: label mean IoU vs image_rotated
       paper: null
       key: vs_published.label_mean_iou.mean
-  figures: []
+  figures:
+  - number: '4'
+    title: Mayo segmentation
+    caption: Raw depth image I_D, the Otsu foreground mask M_fg and the mayo mask
+      M_mayo chosen by rectangularity.
+    config: segmentation.mayo
+    path: reports/segmentation/figures/figure4_mayo.png
+  - number: '5'
+    title: Codebook clusters
+    caption: 'GMM codebook entries of the foreground and background classes: weight
+      w_k and hue-saturation histogram hist_k of each, with the cluster''s average
+      patch.'
+    config: segmentation.codebook
+    path: reports/segmentation/figures/figure5_codebooks.png
+  - number: '6'
+    title: Pose estimation
+    caption: A pile's mask, colour and depth; Hough lines, the perpendicular scanning
+      line through the centroid and the initial grasp point; the depth profile along
+      that line and sigma_h against sigma_ref.
+    config: grasp
+    path: reports/grasp/figures/fig6_pose.png
+  - number: '8'
+    title: Force readings of one reactive pick
+    caption: The four normalised sensor forces (eq. 6) of one reactive grasp in the
+      rig, with its contact peaks.
+    config: grasp
+    path: reports/grasp/figures/fig8_trace.png
+  - number: '10'
+    title: Instrument recognition framework
+    caption: Foreground from the background model, contour, major axis, upright rotation,
+      handle-down flip and the ROI image R, for one example of each class.
+    config: recognition
+    path: reports/recognition/figures/figure10.png
+  - number: '11'
+    title: Precision-recall curves
+    caption: The proposed weighted-backprojection segmentation against grabCut and
+      the morphological snake; AUC and max F1 in the legend, stars at max F1.
+    config: segmentation
+    path: reports/segmentation/figures/figure11_pr.png
+  - number: '13'
+    title: Picking success rate
+    caption: Per-instrument pick success, reactive grasping (RG) against open-loop
+      grasping (OLG), in the pybullet rig.
+    config: grasp
+    path: reports/grasp/figures/fig13_success.png
+  - number: '14'
+    title: Recognition accuracy
+    caption: Accuracy of HOG, EFD and ROI-HOG features with five classifiers (grouped
+      5-fold CV, mean and standard deviation), with the average and maximum over classifiers.
+    config: recognition
+    path: reports/recognition/figures/figure14.png
+  - number: S1
+    title: Example segmentations
+    caption: Test-fold images segmented by the three methods at their max-F1 thresholds,
+      next to the ground truth.
+    config: segmentation
+    path: reports/segmentation/figures/examples.png
+  - number: S2
+    title: Confusion matrix of the best recognition model
+    caption: Out-of-fold predictions of the best (feature, classifier) pair.
+    config: recognition
+    path: reports/recognition/figures/confusion.png
   stages:
   - download
   - augment_segmentation
   - augment_recognition
+  - segment_proposed
+  - segment_grabcut
+  - segment_snake
+  - segment_report
+  - grasp_calibrate_sigma
+  - grasp_simulate
+  - grasp_analyse
+  - grasp_pose_figure
+  - recognize_features
+  - recognize_evaluate
 tracking:
   enabled: true
   uri: sqlite:///mlflow.db

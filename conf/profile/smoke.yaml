@@ -11,17 +11,19 @@ augment:
 segmentation:
   folds: 2
   patches:
-    per_class: 40
+    per_class: 30
   baselines:
     frames_per_original: 1
     examples: 2
     grabcut:
-      seed_radii: [8, 24, 40]
+      seed_radii: [16, 40]
     snake:
-      checkpoints: [10, 30, 60]
+      checkpoints: [20, 60]
   report:
     examples: 2
 grasp:
   trials_per_instrument: 2
+  validation:
+    scenes: 10
 recognition:
   folds: 2

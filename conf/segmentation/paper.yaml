@@ -3,10 +3,9 @@
 
 # Experiment: 10-fold cross-validation over the 480 augmented frames.
 folds: 10
-# Both splits are evaluated and reported. "grouped" (the default reading) deals whole originals
-# to folds, so no original has rotations in training and test; "ungrouped" deals frames one by
-# one, which is what a plain 90/10 split of the 480 frames (the paper's wording) would do.
-splits: [grouped, ungrouped]
+# Both splits are always evaluated and reported: "grouped" (the default reading, listed first)
+# deals whole originals to folds, so no original has rotations in both training and test;
+# "ungrouped" deals frames one by one, as a plain 90/10 split of the 480 frames would.
 n_jobs: 2
 
 mayo:
@@ -51,7 +50,7 @@ baselines:
     iterations: 3
     # Swept for the PR curve: radius (full-resolution px) of the marker disc at each pile's
     # centroid pixel. Below ~4 px grabCut's foreground model has too few pixels to grow.
-    seed_radii: [4, 8, 16, 24, 32, 40, 48]
+    seed_radii: [8, 16, 24, 32, 40, 48]
   snake:
     # Marker disc radius (full-resolution px): the initial level set.
     seed_radius: 16

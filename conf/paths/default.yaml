@@ -18,7 +18,15 @@ segmentation_snake: ${.segmentation}/snake
 segmentation_reports: ${.reports}/segmentation
 # grasp
 grasp: ${.data}/grasp
+grasp_traces: ${.grasp}/traces
+grasp_trials: ${.grasp}/trials.csv
+grasp_validation: ${.grasp}/sigma_validation.csv
 grasp_reports: ${.reports}/grasp
+grasp_sigma: ${.grasp_reports}/sigma.json
+grasp_simulation: ${.grasp_reports}/simulation.json
+grasp_metrics: ${.grasp_reports}/metrics.json
+grasp_pose: ${.grasp_reports}/pose.json
+grasp_figures: ${.grasp_reports}/figures
 # recognition
 recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition

@@ -19,8 +19,6 @@ segmentation:
       seed_radii: [16, 40]
     snake:
       checkpoints: [20, 60]
-  report:
-    examples: 2
 grasp:
   trials_per_instrument: 2
   validation:

@@ -1,0 +1,54 @@
+import numpy as np
+import pybullet as pb
+import pytest
+
+from rsn.grasp.instruments import COUNTS, SHAPES, TYPES
+from rsn.grasp.rig import RigParams, new_world
+from rsn.grasp.scene import TRAY_HALF, build_world, make_layout
+from rsn.seeding import rng
+
+
+def test_instrument_masses_are_catalogue_like():
+    grams = {name: SHAPES[name].mass * 1000 for name in TYPES}
+    assert min(grams, key=grams.get) == "scalpel"
+    assert max(grams, key=grams.get) == "retractor"
+    assert 10 < grams["scalpel"] < 25 and 80 < grams["retractor"] < 130
+
+
+@pytest.mark.parametrize("fraction, standing", [(0.0, False), (1.0, True)])
+def test_layout_holds_the_mayo_set_with_the_target_in_front(fraction, standing):
+    layout = make_layout("scalpel", rng(3, "t"), standing_fraction=fraction)
+    names = [p.name for p in layout.placements]
+    assert {t: names.count(t) for t in TYPES} == COUNTS
+    assert layout.standing is standing
+    target = layout.placements[layout.target]
+    assert target.name == "scalpel" and target.pile == layout.target_pile
+    pile = [p for p in layout.placements if p.pile == layout.target_pile]
+    assert pile[-1] is target
+    assert target.position[1] <= min(p.position[1] for p in pile) + 1e-9
+
+
+def test_unknown_type_is_an_error():
+    with pytest.raises(ValueError, match="unknown instrument type 'spoon'"):
+        make_layout("spoon", rng(3, "t"), standing_fraction=0.5)
+
+
+def test_piles_settle_on_the_tray():
+    params = RigParams(**{**dict.fromkeys(RigParams.__dataclass_fields__, 1.0),
+                          "time_step": 1 / 480, "solver_iterations": 20, "magnet_rings": (6,)})
+    for trial in range(3):
+        layout = make_layout(TYPES[trial], rng(4, "settle", trial), standing_fraction=0.5)
+        client = new_world(params)
+        try:
+            bodies, _ = build_world(client, layout)
+            for _ in range(300):
+                pb.stepSimulation(physicsClientId=client)
+            for body, placement in zip(bodies, layout.placements, strict=True):
+                if placement.pile != layout.target_pile:
+                    continue
+                (x, y, z), _ = pb.getBasePositionAndOrientation(body, physicsClientId=client)
+                assert abs(x) < TRAY_HALF[0] and abs(y) < TRAY_HALF[1] and 0 < z < 0.04
+                speed = np.linalg.norm(pb.getBaseVelocity(body, physicsClientId=client)[0])
+                assert speed < 0.05
+        finally:
+            pb.disconnect(client)

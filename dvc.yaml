@@ -162,10 +162,112 @@ stages:
       - ${paths.segmentation_reports}/figures:
           cache: false
 
+  grasp_calibrate_sigma:
+    cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
+    deps:
+      - stages/grasp_calibrate_sigma.py
+      - src/rsn/grasp/calibrate_sigma.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/scene.py
+      - src/rsn/grasp/rig.py
+      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/protocol.py
+      - src/rsn/seeding.py
+    params:
+      - seed
+      - grasp.validation
+      - grasp.n_jobs
+      - grasp.settle_s
+      - grasp.rig
+      - grasp.camera
+      - grasp.pose.hough
+    outs:
+      - ${paths.grasp_validation}
+      - ${paths.grasp_sigma}:
+          cache: false
+
+  grasp_simulate:
+    cmd: python stages/grasp_simulate.py --params params.yaml
+    deps:
+      - stages/grasp_simulate.py
+      - src/rsn/grasp/simulate.py
+      - src/rsn/grasp/protocol.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/scene.py
+      - src/rsn/grasp/rig.py
+      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/forces.py
+      - src/rsn/grasp/traces.py
+      - src/rsn/seeding.py
+      - ${paths.grasp_sigma}
+    params:
+      - seed
+      - grasp.trials_per_instrument
+      - grasp.protocols
+      - grasp.n_jobs
+      - grasp.standing_fraction
+      - grasp.settle_s
+      - grasp.rig
+      - grasp.calibration
+      - grasp.camera
+      - grasp.pose
+      - grasp.noise
+      - grasp.control
+    outs:
+      - ${paths.grasp_traces}
+      - ${paths.grasp_trials}
+      - ${paths.grasp_simulation}:
+          cache: false
+
+  grasp_analyse:
+    cmd: python stages/grasp_analyse.py --params params.yaml
+    deps:
+      - stages/grasp_analyse.py
+      - src/rsn/grasp/analyse.py
+      - src/rsn/grasp/analysis.py
+      - src/rsn/grasp/figures.py
+      - src/rsn/grasp/traces.py
+      - ${paths.grasp_traces}
+      - ${paths.grasp_sigma}
+    params:
+      - grasp.source
+      - grasp.logs
+    outs:
+      - ${paths.grasp_metrics}:
+          cache: false
+      - ${paths.grasp_reports}/per_instrument.csv:
+          cache: false
+      - ${paths.grasp_figures}/fig8_trace.png:
+          cache: false
+      - ${paths.grasp_figures}/fig13_success.png:
+          cache: false
+
+  grasp_pose_figure:
+    cmd: python stages/grasp_pose_figure.py --params params.yaml
+    deps:
+      - stages/grasp_pose_figure.py
+      - src/rsn/grasp/pose_figure.py
+      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/figures.py
+      - src/rsn/imagestore.py
+      - ${paths.segmentation_set}
+      - ${paths.grasp_sigma}
+    params:
+      - grasp.pose.hough
+      - grasp.figure
+    outs:
+      - ${paths.grasp_pose}:
+          cache: false
+      - ${paths.grasp_figures}/fig6_pose.png:
+          cache: false
+
 metrics:
   - ${paths.augment_reports}/segmentation.json
   - ${paths.augment_reports}/recognition.json
   - ${paths.segmentation_reports}/metrics.json
+  - ${paths.grasp_metrics}
+  - ${paths.grasp_sigma}
+  - ${paths.grasp_simulation}
 
 plots:
   - segmentation PR curves (grouped):
@@ -186,3 +288,6 @@ plots:
         reports/segmentation/pr/ungrouped_snake.csv: precision
       x_label: recall
       y_label: precision
+  - ${paths.grasp_figures}/fig6_pose.png
+  - ${paths.grasp_figures}/fig8_trace.png
+  - ${paths.grasp_figures}/fig13_success.png

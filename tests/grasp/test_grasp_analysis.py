@@ -7,8 +7,13 @@ from rsn.grasp.analysis import paired_t_test, protocol_rates, summarise
 
 def _trace(trial: str, protocol: str, instrument: str, picked: int) -> pd.DataFrame:
     return pd.DataFrame(
-        {"trial": [trial], "protocol": [protocol], "instrument": [instrument], "pose": ["flat"],
-         "n_picked": [picked]}
+        {
+            "trial": [trial],
+            "protocol": [protocol],
+            "instrument": [instrument],
+            "pose": ["flat"],
+            "n_picked": [picked],
+        }
     )
 
 

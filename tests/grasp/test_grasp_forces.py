@@ -25,7 +25,8 @@ def test_even_forces_give_the_z_axis():
 
 
 def test_plane_fit_slope_gives_the_angle():
-    # F = a x + b y + c over (1,0), (-1,0), (0,1), (0,-1): a = (up - down) / 2, b = (left - right) / 2.
+    # F = a x + b y + c over (1,0), (-1,0), (0,1), (0,-1):
+    # a = (up - down) / 2, b = (left - right) / 2.
     forces = np.array([1.0, 0.0, 0.5, 0.5])
     normal = contact_normal(forces)
     np.testing.assert_allclose(normal, np.array([-0.5, 0.0, 1.0]) / np.hypot(0.5, 1.0))

@@ -18,7 +18,9 @@ def grasp() -> dict:
 
 def _world_with_plate(params):
     client = new_world(params)
-    plate = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.2, 0.2, 0.005], physicsClientId=client)
+    plate = pb.createCollisionShape(
+        pb.GEOM_BOX, halfExtents=[0.2, 0.2, 0.005], physicsClientId=client
+    )
     pb.createMultiBody(0, plate, basePosition=[0, 0, -0.005], physicsClientId=client)
     return client
 
@@ -28,9 +30,13 @@ def test_sensors_read_preload_minus_a_quarter_weight_at_rest_and_the_wrist_cap_w
     client = _world_with_plate(params)
     try:
         up = frame_from_axis(np.array([0.0, 0.0, 1.0]))
-        effector = EndEffector(client, params, {}, np.ones(4), np.random.default_rng(0), np.array([0, 0, 0.05]), up)
+        effector = EndEffector(
+            client, params, {}, np.ones(4), np.random.default_rng(0), np.array([0, 0, 0.05]), up
+        )
         rest = effector.hold()
-        np.testing.assert_allclose(rest, params.sensor_preload - params.disc_mass * 9.81 / 4, atol=1e-3)
+        np.testing.assert_allclose(
+            rest, params.sensor_preload - params.disc_mass * 9.81 / 4, atol=1e-3
+        )
         for z in (0.02, 0.005, 0.0, -0.003, -0.003):
             pressed = effector.move(np.array([0.0, 0.0, z]), up)
         # Face flat on the plate, pushed by the capped wrist: the load is shared evenly.
@@ -43,7 +49,9 @@ def test_sensors_read_preload_minus_a_quarter_weight_at_rest_and_the_wrist_cap_w
 
 def test_calibration_max_above_min_for_each_sensor(grasp):
     params = RigParams.from_config(grasp["rig"])
-    calibration = calibrate(params, sensor_gains(1, params.sensor_gain_spread), 1, **grasp["calibration"])
+    calibration = calibrate(
+        params, sensor_gains(1, params.sensor_gain_spread), 1, **grasp["calibration"]
+    )
     assert np.all(calibration.maximum > calibration.minimum + 1.0)
 
 
@@ -53,11 +61,21 @@ def test_magnet_lifts_a_steel_bar_only_when_energised(grasp):
     for energised in (False, True):
         client = _world_with_plate(params)
         try:
-            bar = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.06, 0.006, 0.0015], physicsClientId=client)
-            body = pb.createMultiBody(0.03, bar, basePosition=[0, 0, 0.0015], physicsClientId=client)
+            bar = pb.createCollisionShape(
+                pb.GEOM_BOX, halfExtents=[0.06, 0.006, 0.0015], physicsClientId=client
+            )
+            body = pb.createMultiBody(
+                0.03, bar, basePosition=[0, 0, 0.0015], physicsClientId=client
+            )
             up = frame_from_axis(np.array([0.0, 0.0, 1.0]))
             effector = EndEffector(
-                client, params, {body: 0.003}, np.ones(4), np.random.default_rng(0), np.array([0, 0, 0.02]), up
+                client,
+                params,
+                {body: 0.003},
+                np.ones(4),
+                np.random.default_rng(0),
+                np.array([0, 0, 0.02]),
+                up,
             )
             for z in (0.01, 0.004, 0.002):
                 effector.move(np.array([0.0, 0.0, z]), up)
@@ -65,7 +83,9 @@ def test_magnet_lifts_a_steel_bar_only_when_energised(grasp):
             effector.hold()
             for z in (0.01, 0.02, 0.04, 0.04):
                 effector.move(np.array([0.0, 0.0, z]), up)
-            heights[energised] = pb.getBasePositionAndOrientation(body, physicsClientId=client)[0][2]
+            heights[energised] = pb.getBasePositionAndOrientation(body, physicsClientId=client)[0][
+                2
+            ]
         finally:
             pb.disconnect(client)
     assert heights[False] < 0.003
@@ -81,5 +101,7 @@ def test_a_trial_is_deterministic(grasp):
     second, _ = run_trial(spec, grasp, 5, calibration, gains, 0.008)
     assert first.equals(second)
     assert summary["n_picked"] == first["n_picked"].iloc[0]
-    assert {"settle", "move", "approach", "grasp", "lift", "transfer", "release"} <= set(first["phase"])
+    assert {"settle", "move", "approach", "grasp", "lift", "transfer", "release"} <= set(
+        first["phase"]
+    )
     assert np.all(np.diff(first["time_s"]) > 0)

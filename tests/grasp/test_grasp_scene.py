@@ -34,8 +34,14 @@ def test_unknown_type_is_an_error():
 
 
 def test_piles_settle_on_the_tray():
-    params = RigParams(**{**dict.fromkeys(RigParams.__dataclass_fields__, 1.0),
-                          "time_step": 1 / 480, "solver_iterations": 20, "magnet_rings": (6,)})
+    params = RigParams(
+        **{
+            **dict.fromkeys(RigParams.__dataclass_fields__, 1.0),
+            "time_step": 1 / 480,
+            "solver_iterations": 20,
+            "magnet_rings": (6,),
+        }
+    )
     for trial in range(3):
         layout = make_layout(TYPES[trial], rng(4, "settle", trial), standing_fraction=0.5)
         client = new_world(params)

@@ -29,7 +29,9 @@ def test_simulate_without_sigma_is_a_clear_error(grasp_config):
 def test_calibrate_simulate_analyse(grasp_config):
     cfg = _tiny(grasp_config)
     sigma = calibrate_sigma.run(cfg)["metrics"]
-    assert sigma["scenes"] == 4 and 0 <= sigma["validation_accuracy"] <= 1 and sigma["sigma_ref"] > 0
+    assert (
+        sigma["scenes"] == 4 and 0 <= sigma["validation_accuracy"] <= 1 and sigma["sigma_ref"] > 0
+    )
     simulated = simulate.run(cfg)["metrics"]
     assert simulated["trials"] == 10 and simulated["simulated_s_per_wall_s"] > 0
     traces = sorted(Path(cfg.paths.grasp_traces).glob("*.csv"))
@@ -39,7 +41,13 @@ def test_calibrate_simulate_analyse(grasp_config):
     for protocol in ("rg", "olg"):
         block = metrics[protocol]
         assert 0 <= block["success_rate"] <= 1 and 0 <= block["false_alarm_rate"] <= 1
-        assert set(block["per_instrument"]) == {"retractor", "scalpel", "babcock", "scissors", "hemostat"}
+        assert set(block["per_instrument"]) == {
+            "retractor",
+            "scalpel",
+            "babcock",
+            "scissors",
+            "hemostat",
+        }
     assert "p_value" in metrics and metrics["sigma_ref"] == sigma["sigma_ref"]
     assert result["metrics"]["figure8_trial"].startswith("rg_")
     for name in ("fig8_trace.png", "fig13_success.png"):
@@ -66,7 +74,9 @@ def test_pose_figure_on_a_real_frame(grasp_config, real_frame):
     Path(cfg.paths.grasp_sigma).parent.mkdir(parents=True)
     Path(cfg.paths.grasp_sigma).write_text(json.dumps({"sigma_ref": 0.02}))
     meta = {"sample": 0, "original": 1, "angle": 0.0}
-    write_store(cfg.paths.segmentation_set, [(meta, {k: real_frame[k] for k in ("color", "depth", "pile")})])
+    write_store(
+        cfg.paths.segmentation_set, [(meta, {k: real_frame[k] for k in ("color", "depth", "pile")})]
+    )
     metrics = pose_figure.run(cfg)["metrics"]
     assert metrics["piles"] == int(real_frame["pile"].max()) and metrics["frames"] == 1
     assert 0 <= metrics["called_standing_share"] <= 1

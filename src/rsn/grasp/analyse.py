@@ -48,7 +48,11 @@ def _figure8_trace(traces: list[pd.DataFrame]) -> pd.DataFrame:
     candidates = [t for t in traces if t["protocol"].iloc[0] == "rg"] or traces
     return max(
         candidates,
-        key=lambda t: (int(t["n_picked"].iloc[0]) == 1, len(contact_peaks(t)), str(t["trial"].iloc[0])),
+        key=lambda t: (
+            int(t["n_picked"].iloc[0]) == 1,
+            len(contact_peaks(t)),
+            str(t["trial"].iloc[0]),
+        ),
     )
 
 
@@ -58,7 +62,12 @@ def run(cfg: DictConfig) -> dict:
     traces = read_traces(folder)
     summary = summarise(traces)
     rates = protocol_rates(summary)
-    metrics = {**rates, "p_value": paired_t_test(rates), "source": str(cfg.grasp.source), "paper": PAPER}
+    metrics = {
+        **rates,
+        "p_value": paired_t_test(rates),
+        "source": str(cfg.grasp.source),
+        "paper": PAPER,
+    }
     sigma_path = Path(cfg.paths.grasp_sigma)
     if sigma_path.is_file():
         sigma = json.loads(sigma_path.read_text(encoding="utf-8"))

@@ -41,7 +41,9 @@ def summarise(traces: list[pd.DataFrame]) -> pd.DataFrame:
     table = pd.DataFrame(rows, columns=["trial", "protocol", "instrument", "pose", "n_picked"])
     duplicated = table["trial"][table["trial"].duplicated()]
     if len(duplicated):
-        raise ValueError(f"traces: trial id(s) {sorted(set(duplicated))} appear in more than one file")
+        raise ValueError(
+            f"traces: trial id(s) {sorted(set(duplicated))} appear in more than one file"
+        )
     table["success"] = table["n_picked"] >= 1
     table["false_alarm"] = table["n_picked"] > 1
     return table
@@ -67,7 +69,8 @@ def protocol_rates(summary: pd.DataFrame) -> dict[str, dict]:
         result[protocol] = {
             **_rates(rows),
             "per_instrument": {
-                instrument: _rates(group) for instrument, group in rows.groupby("instrument", sort=True)
+                instrument: _rates(group)
+                for instrument, group in rows.groupby("instrument", sort=True)
             },
         }
     return result
@@ -92,7 +95,9 @@ def paired_t_test(rates: dict[str, dict]) -> float | None:
     return p if math.isfinite(p) else None
 
 
-def contact_peaks(trace: pd.DataFrame, *, height: float = 0.5, prominence: float = 0.3) -> np.ndarray:
+def contact_peaks(
+    trace: pd.DataFrame, *, height: float = 0.5, prominence: float = 0.3
+) -> np.ndarray:
     """Row positions of the contact peaks in a trace: peaks of the summed normalised forces.
 
     Parameters
@@ -107,5 +112,7 @@ def contact_peaks(trace: pd.DataFrame, *, height: float = 0.5, prominence: float
     (K,) int64
     """
     total = trace[list(NORMALISED)].to_numpy().sum(axis=1)
-    peaks, _ = signal.find_peaks(np.concatenate([[0.0], total, [0.0]]), height=height, prominence=prominence)
+    peaks, _ = signal.find_peaks(
+        np.concatenate([[0.0], total, [0.0]]), height=height, prominence=prominence
+    )
     return peaks - 1

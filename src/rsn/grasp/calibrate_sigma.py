@@ -67,7 +67,9 @@ def choose_threshold(sigma: np.ndarray, standing: np.ndarray) -> tuple[float, fl
     if sigma.size == 0:
         raise ValueError("choose_threshold: no validation scenes")
     values = np.unique(sigma)
-    candidates = np.concatenate([[values[0] - 1e-6], (values[:-1] + values[1:]) / 2, [values[-1] + 1e-6]])
+    candidates = np.concatenate(
+        [[values[0] - 1e-6], (values[:-1] + values[1:]) / 2, [values[-1] + 1e-6]]
+    )
     accuracy = np.array([np.mean((sigma > t) == standing) for t in candidates])
     best = np.flatnonzero(accuracy == accuracy.max())
     return float(candidates[best[len(best) // 2]]), float(accuracy.max())
@@ -80,10 +82,13 @@ def run(cfg: DictConfig) -> dict:
     if scenes < 2:
         raise ValueError(f"grasp.validation.scenes = {scenes}: need at least 2 validation scenes")
     rows = Parallel(n_jobs=grasp["n_jobs"])(
-        delayed(validation_scene)(k, grasp, int(cfg.seed)) for k in tqdm(range(scenes), desc="sigma_ref scenes")
+        delayed(validation_scene)(k, grasp, int(cfg.seed))
+        for k in tqdm(range(scenes), desc="sigma_ref scenes")
     )
     table = pd.DataFrame(rows)
-    sigma_ref, accuracy = choose_threshold(table["sigma_h"].to_numpy(), table["standing"].to_numpy())
+    sigma_ref, accuracy = choose_threshold(
+        table["sigma_h"].to_numpy(), table["standing"].to_numpy()
+    )
     table["called_standing"] = table["sigma_h"] > sigma_ref
     with atomic_path(cfg.paths.grasp_validation) as tmp:
         table.to_csv(tmp, index=False)

@@ -72,7 +72,9 @@ def pose_figure(
     axes[4].set_xlabel("distance from grasp point (px)")
     axes[4].set_ylabel("normalised height (depth / 255)")
     call = "standing" if pose.standing(sigma_ref) else "flat"
-    axes[4].set_title(f"(e) profile: sigma_h = {pose.sigma_h:.4f} ({call}, sigma_ref {sigma_ref:.4f})", fontsize=9)
+    axes[4].set_title(
+        f"(e) profile: sigma_h = {pose.sigma_h:.4f} ({call}, sigma_ref {sigma_ref:.4f})", fontsize=9
+    )
     figure.suptitle(title, fontsize=10)
     figure.tight_layout()
     _save(figure, path)
@@ -93,13 +95,15 @@ def trace_figure(path: str | os.PathLike, trace: pd.DataFrame, peaks: np.ndarray
     changes = np.flatnonzero(phases[1:] != phases[:-1]) + 1
     for begin, stop in zip(np.r_[0, changes], np.r_[changes, len(phases)], strict=True):
         if phases[begin] in ("grasp", "lift"):
-            axis.axvspan(time[begin], time[min(stop, len(time) - 1)], color="tab:purple", alpha=0.08)
+            axis.axvspan(
+                time[begin], time[min(stop, len(time) - 1)], color="tab:purple", alpha=0.08
+            )
     axis.set_ylim(-0.02, 1.1)
     axis.set_xlabel("time (s)")
     axis.set_ylabel("normalised force (eq. 6)")
+    picked = int(trace["n_picked"].iloc[0])
     axis.set_title(
-        f"{trace['trial'].iloc[0]}: {len(peaks)} contact peak(s), {int(trace['n_picked'].iloc[0])} picked",
-        fontsize=10,
+        f"{trace['trial'].iloc[0]}: {len(peaks)} contact peak(s), {picked} picked", fontsize=10
     )
     axis.legend(fontsize=7, ncol=5, loc="upper right", bbox_to_anchor=(1.0, -0.16))
     figure.tight_layout()
@@ -117,14 +121,28 @@ def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> Non
     instruments = list(dict.fromkeys(per_instrument["instrument"]))
     x = np.arange(len(instruments))
     figure, axis = plt.subplots(figsize=(7.5, 3.8))
-    for offset, (protocol, colour) in zip((-0.2, 0.2), (("rg", "tab:blue"), ("olg", "tab:gray")), strict=True):
+    for offset, (protocol, colour) in zip(
+        (-0.2, 0.2), (("rg", "tab:blue"), ("olg", "tab:gray")), strict=True
+    ):
         rows = per_instrument[per_instrument["protocol"] == protocol].set_index("instrument")
         if rows.empty:
             continue
         rows = rows.reindex(instruments)
-        axis.bar(x + offset, rows["success_rate"], width=0.38, color=colour, label=f"{protocol.upper()} success")
-        axis.plot(x + offset, rows["false_alarm_rate"], "v", color="tab:red", ms=6,
-                  label=f"{protocol.upper()} false alarms" if protocol == "rg" else None)
+        axis.bar(
+            x + offset,
+            rows["success_rate"],
+            width=0.38,
+            color=colour,
+            label=f"{protocol.upper()} success",
+        )
+        axis.plot(
+            x + offset,
+            rows["false_alarm_rate"],
+            "v",
+            color="tab:red",
+            ms=6,
+            label=f"{protocol.upper()} false alarms" if protocol == "rg" else None,
+        )
     axis.set_xticks(x, instruments)
     axis.set_ylim(0, 1.05)
     axis.set_ylabel("rate")

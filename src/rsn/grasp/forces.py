@@ -78,7 +78,9 @@ def contact_normal(forces: np.ndarray) -> np.ndarray:
     """
     forces = np.asarray(forces, dtype=float)
     if forces.shape != (4,):
-        raise ValueError(f"contact_normal: expected 4 forces (up, down, left, right), got {forces.shape}")
+        raise ValueError(
+            f"contact_normal: expected 4 forces (up, down, left, right), got {forces.shape}"
+        )
     design = np.column_stack([SENSOR_XY, np.ones(4)])
     (a, b, _), *_ = np.linalg.lstsq(design, forces, rcond=None)
     normal = np.array([-a, -b, 1.0])

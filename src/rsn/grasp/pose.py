@@ -111,15 +111,17 @@ def estimate_pose(
     edges = cv2.Canny(np.ascontiguousarray(grey, dtype=np.uint8), canny_low, canny_high)
     edges[~inside] = 0
     lines = cv2.HoughLinesP(
-        edges, 1, np.pi / 180, hough_threshold, minLineLength=min_line_length, maxLineGap=max_line_gap
+        edges,
+        1,
+        np.pi / 180,
+        hough_threshold,
+        minLineLength=min_line_length,
+        maxLineGap=max_line_gap,
     )
     lines = np.zeros((0, 4), np.int32) if lines is None else lines.reshape(-1, 4).astype(np.int32)
     rows, cols = np.nonzero(mask)
     centroid = np.array([cols.mean(), rows.mean()])
-    if len(lines):
-        direction = _vote(lines, angle_bin_deg)
-    else:
-        direction = _principal_axis(cols, rows)
+    direction = _vote(lines, angle_bin_deg) if len(lines) else _principal_axis(cols, rows)
     perpendicular = np.array([-direction[1], direction[0]])
     chord = _chord(mask, centroid, perpendicular)
     if chord[0, 1] < chord[-1, 1] or (chord[0, 1] == chord[-1, 1] and chord[0, 0] > chord[-1, 0]):
@@ -173,7 +175,9 @@ def _chord(mask: np.ndarray, centroid: np.ndarray, step: np.ndarray) -> np.ndarr
     t = np.arange(-reach, reach + 0.5, 0.5)
     points = centroid + t[:, None] * step
     pixels = np.round(points).astype(int)
-    in_image = (pixels[:, 0] >= 0) & (pixels[:, 0] < width) & (pixels[:, 1] >= 0) & (pixels[:, 1] < height)
+    in_image = (
+        (pixels[:, 0] >= 0) & (pixels[:, 0] < width) & (pixels[:, 1] >= 0) & (pixels[:, 1] < height)
+    )
     inside = np.zeros(len(t), bool)
     inside[in_image] = mask[pixels[in_image, 1], pixels[in_image, 0]]
     hits = np.flatnonzero(inside)

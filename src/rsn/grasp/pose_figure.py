@@ -25,7 +25,9 @@ from rsn.io import write_json
 def run(cfg: DictConfig) -> dict:
     """Stage entry: Figure 6 and the real piles' sigma_h."""
     hough = OmegaConf.to_container(cfg.grasp.pose.hough, resolve=True)
-    sigma_ref = float(json.loads(Path(cfg.paths.grasp_sigma).read_text(encoding="utf-8"))["sigma_ref"])
+    sigma_ref = float(
+        json.loads(Path(cfg.paths.grasp_sigma).read_text(encoding="utf-8"))["sigma_ref"]
+    )
     store = ImageStore(cfg.paths.segmentation_set)
     frames = store.index[store.index["angle"] == 0]
     wanted = int(cfg.grasp.figure.original)
@@ -47,7 +49,12 @@ def run(cfg: DictConfig) -> dict:
             per_pile.append({"original": int(original), "pile": int(k), "sigma_h": pose.sigma_h})
             if int(original) == wanted and int(k) == int(cfg.grasp.figure.pile):
                 pose_figure(
-                    figure_path, color, depth, mask, pose, sigma_ref=sigma_ref,
+                    figure_path,
+                    color,
+                    depth,
+                    mask,
+                    pose,
+                    sigma_ref=sigma_ref,
                     title=f"Figure 6: original {original}, pile {k} (real Kinect data)",
                 )
     if not figure_path.is_file():

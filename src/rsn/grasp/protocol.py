@@ -46,7 +46,7 @@ from rsn.grasp.instruments import SHAPES
 from rsn.grasp.pose import estimate_pose
 from rsn.grasp.rig import EndEffector, RigParams, axis_angle, frame_from_axis, heightmap, new_world
 from rsn.grasp.scene import PAD_CENTRE, build_world, make_layout, on_pad, pile_is_standing
-from rsn.grasp.traces import RAW, NORMALISED
+from rsn.grasp.traces import NORMALISED, RAW
 from rsn.seeding import rng
 
 PARK = np.array([PAD_CENTRE[0], PAD_CENTRE[1], 0.15])
@@ -58,7 +58,9 @@ def sensor_gains(seed: int, spread: float) -> np.ndarray:
     return 1.0 + rng(seed, "grasp", "sensor-gains").uniform(-spread, spread, 4)
 
 
-def calibrate(params: RigParams, gains: np.ndarray, seed: int, *, tilt_deg: float, press_mm: float) -> fz.Calibration:
+def calibrate(
+    params: RigParams, gains: np.ndarray, seed: int, *, tilt_deg: float, press_mm: float
+) -> fz.Calibration:
     """The paper's calibration, performed in the rig on a bare plate.
 
     Minimum: mean reading at the ready pose (face down, in the air). Maximum of sensor ``x``:
@@ -67,10 +69,14 @@ def calibrate(params: RigParams, gains: np.ndarray, seed: int, *, tilt_deg: floa
     """
     client = new_world(params)
     try:
-        plate = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.2, 0.2, 0.005], physicsClientId=client)
+        plate = pb.createCollisionShape(
+            pb.GEOM_BOX, halfExtents=[0.2, 0.2, 0.005], physicsClientId=client
+        )
         pb.createMultiBody(0, plate, basePosition=[0, 0, -0.005], physicsClientId=client)
         up = np.array([0.0, 0.0, 0.05])
-        effector = EndEffector(client, params, {}, gains, rng(seed, "grasp", "calibration"), up, VERTICAL)
+        effector = EndEffector(
+            client, params, {}, gains, rng(seed, "grasp", "calibration"), up, VERTICAL
+        )
         minimum = np.mean([effector.hold() for _ in range(3)], axis=0)
         maximum = np.zeros(4)
         # Turning about these local axes lowers the rim under up, down, left, right.
@@ -140,7 +146,13 @@ def _travel(effector, recorder, phase, position, rotation, seconds) -> None:
     start_rotation = effector.rotation.copy()
     relative = start_rotation.T @ rotation
     angle = np.arccos(np.clip((np.trace(relative) - 1) / 2, -1.0, 1.0))
-    axis = np.array([relative[2, 1] - relative[1, 2], relative[0, 2] - relative[2, 0], relative[1, 0] - relative[0, 1]])
+    axis = np.array(
+        [
+            relative[2, 1] - relative[1, 2],
+            relative[0, 2] - relative[2, 0],
+            relative[1, 0] - relative[0, 1],
+        ]
+    )
     for k in range(1, ticks + 1):
         s = _min_jerk(k / ticks)
         turn = axis_angle(axis, s * angle) if angle > 1e-9 else np.eye(3)
@@ -202,7 +214,8 @@ def run_trial(
     params = RigParams.from_config(grasp["rig"])
     control = grasp["control"]
     layout = make_layout(
-        spec.instrument, rng(seed, "grasp", "scene", spec.instrument, spec.index),
+        spec.instrument,
+        rng(seed, "grasp", "scene", spec.instrument, spec.index),
         standing_fraction=grasp["standing_fraction"],
     )
     client = new_world(params)
@@ -214,9 +227,13 @@ def run_trial(
             if placement.pile == layout.target_pile
         }
         effector = EndEffector(
-            client, params, steel, gains,
+            client,
+            params,
+            steel,
+            gains,
             rng(seed, "grasp", "sensor-noise", spec.protocol, spec.instrument, spec.index),
-            PARK, VERTICAL,
+            PARK,
+            VERTICAL,
         )
         recorder = _Recorder(spec, calibration)
         for _ in range(int(round(grasp["settle_s"] * params.sample_hz))):
@@ -228,16 +245,27 @@ def run_trial(
             row["pose"] = recorder.pose
         standoff = control["standoff_mm"] / 1000
         start = aim + rotation[:, 2] * standoff
-        _travel(effector, recorder, "move", np.array([*start[:2], start[2] + 0.05]), rotation, control["move_s"])
+        _travel(
+            effector,
+            recorder,
+            "move",
+            np.array([*start[:2], start[2] + 0.05]),
+            rotation,
+            control["move_s"],
+        )
         _travel(effector, recorder, "move", start, rotation, 0.4)
         speed = control["approach_mm_s"] / 1000
         corrections = 0
         if spec.protocol == "olg":
-            _approach(effector, recorder, aim, rotation, standoff, control["press_mm"] / 1000, speed, None)
+            _approach(
+                effector, recorder, aim, rotation, standoff, control["press_mm"] / 1000, speed, None
+            )
         else:
             threshold = control["contact_threshold"]
             overtravel = control["overtravel_mm"] / 1000
-            forces = _approach(effector, recorder, aim, rotation, standoff, overtravel, speed, threshold)
+            forces = _approach(
+                effector, recorder, aim, rotation, standoff, overtravel, speed, threshold
+            )
             tolerance = np.radians(control["tolerance_deg"])
             theta_r = np.radians(control["theta_r_deg"])
             gain, previous_axis = control["gain"], None
@@ -254,9 +282,13 @@ def run_trial(
                 pivot, _ = effector.actual_face()
                 rotation = rotation @ axis_angle(turn_axis, gain * delta)
                 retreat = control["retreat_mm"] / 1000
-                _travel(effector, recorder, "correct", pivot + rotation[:, 2] * retreat, rotation, 0.2)
+                _travel(
+                    effector, recorder, "correct", pivot + rotation[:, 2] * retreat, rotation, 0.2
+                )
                 corrections += 1
-                forces = _approach(effector, recorder, pivot, rotation, retreat, overtravel, speed, threshold)
+                forces = _approach(
+                    effector, recorder, pivot, rotation, retreat, overtravel, speed, threshold
+                )
         effector.magnet_on = True
         for _ in range(2):
             recorder.log(effector, "grasp", effector.hold())
@@ -326,13 +358,19 @@ def _plan(client, bodies, layout, grasp, seed, spec, sigma_ref):
     resolution = geometry["resolution"]
 
     def world(point):
-        return np.array([geometry["x0"] + point[0] * resolution, geometry["y0"] - point[1] * resolution])
+        return np.array(
+            [geometry["x0"] + point[0] * resolution, geometry["y0"] - point[1] * resolution]
+        )
 
     def height_at(point):
         col, row = np.round(point).astype(int)
-        return (float(depth[row, col]) - camera["depth_offset"]) / camera["depth_levels_per_mm"] / 1000
+        return (
+            (float(depth[row, col]) - camera["depth_offset"]) / camera["depth_levels_per_mm"] / 1000
+        )
 
-    inset = int(round(pose_cfg["inset_mm"] / 1000 / resolution * 2))  # chord samples are 0.5 px apart
+    inset = int(
+        round(pose_cfg["inset_mm"] / 1000 / resolution * 2)
+    )  # chord samples are 0.5 px apart
     target_px = pose.chord[min(inset, len(pose.chord) - 1)]
     aim = np.array([*world(target_px), max(0.0, height_at(target_px))])
     outward = world(pose.grasp_point) - world(pose.far_point)
@@ -345,7 +383,11 @@ def _plan(client, bodies, layout, grasp, seed, spec, sigma_ref):
     rotation = frame_from_axis(axis, roll_reference=dominant)
     aim = aim + noise_rng.normal(0.0, noise["position_mm"] / 1000, 3)
     jitter = np.radians(noise["angle_deg"]) * noise_rng.normal(size=2)
-    rotation = rotation @ axis_angle(np.array([1.0, 0.0, 0.0]), jitter[0]) @ axis_angle(np.array([0.0, 1.0, 0.0]), jitter[1])
+    rotation = (
+        rotation
+        @ axis_angle(np.array([1.0, 0.0, 0.0]), jitter[0])
+        @ axis_angle(np.array([0.0, 1.0, 0.0]), jitter[1])
+    )
     return aim, rotation, pose, standing
 
 

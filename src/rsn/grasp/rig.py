@@ -166,17 +166,30 @@ class EndEffector:
         )
         centre, quaternion = self._body_pose(self.position, self.rotation)
         self.body = pb.createMultiBody(
-            params.disc_mass, shape, basePosition=centre, baseOrientation=quaternion,
+            params.disc_mass,
+            shape,
+            basePosition=centre,
+            baseOrientation=quaternion,
             physicsClientId=client,
         )
         pb.changeDynamics(self.body, -1, lateralFriction=0.5, physicsClientId=client)
         # Its own collision group, so that the magnet's rays (which start inside it) skip it.
         pb.setCollisionFilterGroupMask(self.body, -1, DISC_GROUP, -1, physicsClientId=client)
         self.constraint = pb.createConstraint(
-            self.body, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0], [0, 0, 0], centre,
-            childFrameOrientation=quaternion, physicsClientId=client,
+            self.body,
+            -1,
+            -1,
+            -1,
+            pb.JOINT_FIXED,
+            [0, 0, 0],
+            [0, 0, 0],
+            centre,
+            childFrameOrientation=quaternion,
+            physicsClientId=client,
         )
-        pb.changeConstraint(self.constraint, maxForce=params.wrist_max_force, physicsClientId=client)
+        pb.changeConstraint(
+            self.constraint, maxForce=params.wrist_max_force, physicsClientId=client
+        )
         rings = [(0.0, 1)] + [
             (params.disc_radius * (k + 1) / len(params.magnet_rings) * 0.9, n)
             for k, n in enumerate(params.magnet_rings)
@@ -195,7 +208,9 @@ class EndEffector:
 
     def actual_face(self) -> tuple[np.ndarray, np.ndarray]:
         """The disc's actual face-centre position ``(3,)`` and frame ``(3, 3)``."""
-        centre, quaternion = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        centre, quaternion = pb.getBasePositionAndOrientation(
+            self.body, physicsClientId=self.client
+        )
         rotation = np.array(pb.getMatrixFromQuaternion(quaternion)).reshape(3, 3)
         return np.array(centre) - rotation[:, 2] * self.params.disc_thickness / 2, rotation
 
@@ -207,10 +222,17 @@ class EndEffector:
         starts = face + self._ray_points @ rotation.T + axis * RAY_BACKSET
         ends = starts - axis * (p.magnet_range + RAY_BACKSET)
         hits = pb.rayTestBatch(
-            starts.tolist(), ends.tolist(), collisionFilterMask=SCENE_GROUPS, physicsClientId=self.client
+            starts.tolist(),
+            ends.tolist(),
+            collisionFilterMask=SCENE_GROUPS,
+            physicsClientId=self.client,
         )
         return [
-            (hit[0], max(0.0, hit[2] * (p.magnet_range + RAY_BACKSET) - RAY_BACKSET), np.array(hit[3]))
+            (
+                hit[0],
+                max(0.0, hit[2] * (p.magnet_range + RAY_BACKSET) - RAY_BACKSET),
+                np.array(hit[3]),
+            )
             for hit in hits
         ]
 
@@ -225,9 +247,21 @@ class EndEffector:
                 continue
             saturation = min(1.0, self.steel[body] / p.saturation_thickness)
             force = axis * per_ray * saturation / (1.0 + gap / p.magnet_gap_scale) ** 2
-            pb.applyExternalForce(body, -1, force.tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=self.client)
             pb.applyExternalForce(
-                self.body, -1, (-force).tolist(), point.tolist(), pb.WORLD_FRAME, physicsClientId=self.client
+                body,
+                -1,
+                force.tolist(),
+                point.tolist(),
+                pb.WORLD_FRAME,
+                physicsClientId=self.client,
+            )
+            pb.applyExternalForce(
+                self.body,
+                -1,
+                (-force).tolist(),
+                point.tolist(),
+                pb.WORLD_FRAME,
+                physicsClientId=self.client,
             )
             reactions.append((-force, point))
         return reactions
@@ -255,12 +289,19 @@ class EndEffector:
             forces += [np.asarray(c[7]) * c[9] for c in contacts]
             points += [np.asarray(c[5]) for c in contacts]
         forces, arms = np.array(forces), np.array(points) - plane
-        moment = (arms[:, [1, 2, 0]] * forces[:, [2, 0, 1]] - arms[:, [2, 0, 1]] * forces[:, [1, 2, 0]]).sum(axis=0)
+        moment = (
+            arms[:, [1, 2, 0]] * forces[:, [2, 0, 1]] - arms[:, [2, 0, 1]] * forces[:, [1, 2, 0]]
+        ).sum(axis=0)
         axial = axis @ forces.sum(axis=0)
         m_x, m_y = rotation[:, 0] @ moment, rotation[:, 1] @ moment
         r = p.sensor_radius
         return np.array(
-            [axial / 4 - m_y / (2 * r), axial / 4 + m_y / (2 * r), axial / 4 + m_x / (2 * r), axial / 4 - m_x / (2 * r)]
+            [
+                axial / 4 - m_y / (2 * r),
+                axial / 4 + m_y / (2 * r),
+                axial / 4 + m_x / (2 * r),
+                axial / 4 - m_x / (2 * r),
+            ]
         )
 
     def sample(self, target: Callable[[float], tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
@@ -278,8 +319,11 @@ class EndEffector:
             self.position, self.rotation = target(k / steps)
             centre, quaternion = self._body_pose(self.position, self.rotation)
             pb.changeConstraint(
-                self.constraint, jointChildPivot=centre, jointChildFrameOrientation=quaternion,
-                maxForce=self.params.wrist_max_force, physicsClientId=self.client,
+                self.constraint,
+                jointChildPivot=centre,
+                jointChildFrameOrientation=quaternion,
+                maxForce=self.params.wrist_max_force,
+                physicsClientId=self.client,
             )
             read = k % LOAD_EVERY == 0
             hits = self._cast() if (self.magnet_on or read) else []
@@ -306,7 +350,11 @@ class EndEffector:
             axis = np.array([0.0, 0.0, 1.0])
         else:
             axis = np.array(
-                [relative[2, 1] - relative[1, 2], relative[0, 2] - relative[2, 0], relative[1, 0] - relative[0, 1]]
+                [
+                    relative[2, 1] - relative[1, 2],
+                    relative[0, 2] - relative[2, 0],
+                    relative[1, 0] - relative[0, 1],
+                ]
             ) / (2 * np.sin(angle))
 
         def target(s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -374,8 +422,10 @@ def heightmap(
     chunk = 16384  # pybullet caps a batch's size
     for begin in range(0, len(starts), chunk):
         hits = pb.rayTestBatch(
-            starts[begin : begin + chunk].tolist(), ends[begin : begin + chunk].tolist(),
-            collisionFilterMask=SCENE_GROUPS, physicsClientId=client,
+            starts[begin : begin + chunk].tolist(),
+            ends[begin : begin + chunk].tolist(),
+            collisionFilterMask=SCENE_GROUPS,
+            physicsClientId=client,
         )
         for offset, hit in enumerate(hits):
             if hit[0] >= 0:

@@ -275,14 +275,20 @@ def on_pad(client: int, bodies: list[int]) -> list[int]:
     held = []
     for index, body in enumerate(bodies):
         (x, y, z), _ = pb.getBasePositionAndOrientation(body, physicsClientId=client)
-        if abs(x - PAD_CENTRE[0]) < PAD_HALF[0] and abs(y - PAD_CENTRE[1]) < PAD_HALF[1] and z > -0.01:
+        if (
+            abs(x - PAD_CENTRE[0]) < PAD_HALF[0]
+            and abs(y - PAD_CENTRE[1]) < PAD_HALF[1]
+            and z > -0.01
+        ):
             held.append(index)
     return held
 
 
 def pile_is_standing(client: int, bodies: list[int], layout: Layout) -> bool:
     """The target pile's truth: its members' face normals lean more than 45 degrees on average."""
-    members = [b for b, p in zip(bodies, layout.placements, strict=True) if p.pile == layout.target_pile]
+    members = [
+        b for b, p in zip(bodies, layout.placements, strict=True) if p.pile == layout.target_pile
+    ]
     return float(np.mean([face_tilt(client, body) for body in members])) > np.pi / 4
 
 

@@ -80,7 +80,9 @@ def run(cfg: DictConfig) -> dict:
     metrics = {
         "trials": len(specs),
         "sigma_ref": sigma_ref,
-        "pose_call_accuracy": float((trials["standing_true"] == trials["standing_estimated"]).mean()),
+        "pose_call_accuracy": float(
+            (trials["standing_true"] == trials["standing_estimated"]).mean()
+        ),
         "standing_trials": int(trials["standing_true"].sum()),
         "simulated_s": simulated,
         "trials_wall_s": wall,

@@ -34,8 +34,16 @@ from rsn.io import atomic_path
 RAW = ("raw_up", "raw_down", "raw_left", "raw_right")
 NORMALISED = ("f_up", "f_down", "f_left", "f_right")
 COLUMNS = (
-    "trial", "protocol", "instrument", "pose", "time_s", "phase", *RAW, *NORMALISED,
-    "theta_deg", "n_picked",
+    "trial",
+    "protocol",
+    "instrument",
+    "pose",
+    "time_s",
+    "phase",
+    *RAW,
+    *NORMALISED,
+    "theta_deg",
+    "n_picked",
 )
 NUMERIC = ("time_s", *RAW, *NORMALISED, "theta_deg", "n_picked")
 PROTOCOLS = ("olg", "rg")
@@ -53,7 +61,9 @@ def validate(trace: pd.DataFrame, source: str | os.PathLike) -> pd.DataFrame:
     """
     missing = [c for c in COLUMNS if c not in trace.columns]
     if missing:
-        raise ValueError(f"{source}: trace lacks column(s) {missing}; the format needs {list(COLUMNS)}")
+        raise ValueError(
+            f"{source}: trace lacks column(s) {missing}; the format needs {list(COLUMNS)}"
+        )
     if trace.empty:
         raise ValueError(f"{source}: trace has no rows")
     trace = trace.copy()
@@ -63,8 +73,8 @@ def validate(trace: pd.DataFrame, source: str | os.PathLike) -> pd.DataFrame:
         if bad.any():
             row = int(np.flatnonzero(bad.to_numpy())[0])
             raise ValueError(
-                f"{source}: column {column!r} has {int(bad.sum())} missing or non-numeric value(s), "
-                f"first at data row {row + 1}"
+                f"{source}: column {column!r} has {int(bad.sum())} missing or non-numeric "
+                f"value(s), first at data row {row + 1}"
             )
         trace[column] = values.astype(float)
     time = trace["time_s"].to_numpy()

@@ -162,6 +162,90 @@ stages:
       - ${paths.segmentation_reports}/figures:
           cache: false
 
+  recognize_features:
+    cmd: python stages/recognize_features.py --params params.yaml
+    deps:
+      - stages/recognize_features.py
+      - src/rsn/recognition/stage_features.py
+      - src/rsn/recognition/extract.py
+      - src/rsn/recognition/background.py
+      - src/rsn/recognition/roi.py
+      - src/rsn/recognition/features.py
+      - src/rsn/recognition/cache.py
+      - src/rsn/recognition/figures.py
+      - src/rsn/imagestore.py
+      - ${paths.recognition_regenerated}
+      - ${paths.recognition_published}
+    params:
+      - augment.recognition.use
+      - recognition.classes
+      - recognition.n_jobs
+      - recognition.background
+      - recognition.roi
+      - recognition.hog
+      - recognition.efd
+      - recognition.roi_hog
+    outs:
+      - ${paths.recognition}
+      - ${paths.recognition_reports}/features.json:
+          cache: false
+      - ${paths.recognition_reports}/figures/figure10.png:
+          cache: false
+
+  recognize_evaluate:
+    cmd: python stages/recognize_evaluate.py --params params.yaml
+    deps:
+      - stages/recognize_evaluate.py
+      - src/rsn/recognition/stage_evaluate.py
+      - src/rsn/recognition/evaluation.py
+      - src/rsn/recognition/classifiers.py
+      - src/rsn/recognition/cache.py
+      - src/rsn/recognition/figures.py
+      - src/rsn/seeding.py
+      - ${paths.recognition}
+    params:
+      - seed
+      - recognition.classes
+      - recognition.folds
+      - recognition.n_jobs
+      - recognition.classifiers
+    outs:
+      - ${paths.recognition_reports}/metrics.json:
+          cache: false
+      - ${paths.recognition_reports}/confusion.csv:
+          cache: false
+      - ${paths.recognition_reports}/figures/figure14.png:
+          cache: false
+      - ${paths.recognition_reports}/figures/confusion.png:
+          cache: false
+
+  recognize_search:
+    cmd: python stages/recognize_search.py --params params.yaml
+    deps:
+      - stages/recognize_search.py
+      - src/rsn/recognition/search.py
+      - src/rsn/recognition/evaluation.py
+      - src/rsn/recognition/classifiers.py
+      - src/rsn/recognition/extract.py
+      - src/rsn/recognition/features.py
+      - src/rsn/recognition/cache.py
+      - src/rsn/seeding.py
+      - ${paths.recognition}
+      - ${paths.recognition_regenerated}
+      - ${paths.recognition_published}
+    params:
+      - seed
+      - augment.recognition.use
+      - recognition.folds
+      - recognition.n_jobs
+      - recognition.hog
+      - recognition.efd
+      - recognition.roi_hog
+      - recognition.search
+    outs:
+      - ${paths.recognition_reports}/search.json:
+          cache: false
+
   grasp_calibrate_sigma:
     cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
     deps:
@@ -265,6 +349,9 @@ metrics:
   - ${paths.augment_reports}/segmentation.json
   - ${paths.augment_reports}/recognition.json
   - ${paths.segmentation_reports}/metrics.json
+  - ${paths.recognition_reports}/features.json
+  - ${paths.recognition_reports}/metrics.json
+  - ${paths.recognition_reports}/search.json
   - ${paths.grasp_metrics}
   - ${paths.grasp_sigma}
   - ${paths.grasp_simulation}
@@ -288,6 +375,11 @@ plots:
         reports/segmentation/pr/ungrouped_snake.csv: precision
       x_label: recall
       y_label: precision
+  - recognition confusion (best feature + classifier, out-of-fold):
+      template: confusion
+      x: predicted
+      y:
+        reports/recognition/confusion.csv: actual
   - ${paths.grasp_figures}/fig6_pose.png
   - ${paths.grasp_figures}/fig8_trace.png
   - ${paths.grasp_figures}/fig13_success.png

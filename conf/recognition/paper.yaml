@@ -11,9 +11,12 @@ n_jobs: 2
 # empty frame: it is reconstructed per image from the border ring (rsn.recognition.background).
 background:
   ring_px: 6
+  # The ring starts this far in: many images end in a dark line (the pad's edge).
+  inset_px: 4
   # MOG2 varThreshold (squared Mahalanobis distance). OpenCV's default 16 keeps the pad's
-  # wrinkles in darkened (PCA-lit) images; 30 was read off the Figure 10 panel, not the scores.
-  var_threshold: 30
+  # wrinkles in darkened (PCA-lit) images; 45 was chosen by eye on a dozen hard images (dark,
+  # overexposed, steel rings), never on accuracy.
+  var_threshold: 45
   # Closing then opening with this ellipse (px).
   smooth_px: 7
 roi:
@@ -23,13 +26,17 @@ roi:
   blob_fraction: 0.25
   # Pieces closer than this (px) are one instrument (steel parts near the pad's colour split it).
   group_px: 11
+  # Foreground wholly within this distance of one side is the pad's edge (a dark strip along the
+  # right border of many forceps/hemostat images), not an instrument.
+  edge_band_px: 18
   margin_px: 2
 # "image I_t was resized to dimension 72x56, and then 8x8 cell size, 2x2 cells per block and
 # 9 orientation bins". 72x56 is width x height (the images are landscape). Before resizing every
-# image is cropped/padded about its centre to one canvas (height, width), the smallest image's
-# size, so the feature never sees a class's own image size.
+# image is cropped (or padded) about its centre to one canvas (height, width) so the feature
+# never sees a class's own image size: 216x280 lies 13x17 px inside the smallest image
+# (229x297), so a border up to 6 px wide can change without changing the canvas at all.
 hog:
-  canvas_hw: [228, 296]
+  canvas_hw: [216, 280]
   size_wh: [72, 56]
   cell_px: 8
   block_cells: 2

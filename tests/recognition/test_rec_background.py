@@ -13,23 +13,23 @@ def test_empty_pad_frame_recovers_a_quadratic_field_exactly():
     u, v = xs / (width - 1) * 2 - 1, ys / (height - 1) * 2 - 1
     field = 200 + 10 * u - 5 * v + 8 * u * u - 3 * u * v
     image = np.repeat(field[..., None], 3, axis=2).round().astype(np.uint8)
-    frame, variance = empty_pad_frame(image, ring_px=4)
+    frame, variance = empty_pad_frame(image, ring_px=4, inset_px=0)
     assert np.abs(frame.astype(int) - image.astype(int)).max() <= 1
     assert variance < 0.5
 
 
 def test_empty_pad_frame_ignores_an_instrument_on_the_ring():
     image = pad(120, 160, noise=0.0)
-    clean, _ = empty_pad_frame(image, ring_px=5)
+    clean, _ = empty_pad_frame(image, ring_px=5, inset_px=2)
     image[50:60, :40] = STEEL_BGR  # an instrument reaching the left border
-    frame, _ = empty_pad_frame(image, ring_px=5)
+    frame, _ = empty_pad_frame(image, ring_px=5, inset_px=2)
     assert np.abs(frame.astype(int) - clean.astype(int)).max() <= 2
 
 
 def test_foreground_mask_finds_the_instrument_and_little_else():
     image = pad_image(236, 300, 2, angle_deg=30)
     truth = instrument_mask(236, 300, 2, angle_deg=30) > 0
-    model = fit_background(image, ring_px=6, var_threshold=30)
+    model = fit_background(image, ring_px=6, inset_px=4, var_threshold=30)
     mask = foreground_mask(model, image, smooth_px=3) > 0
     iou = (mask & truth).sum() / (mask | truth).sum()
     assert iou > 0.85
@@ -38,7 +38,9 @@ def test_foreground_mask_finds_the_instrument_and_little_else():
 
 def test_an_empty_pad_has_no_foreground():
     image = pad(236, 300, seed=3)
-    mask = foreground_mask(fit_background(image, ring_px=6, var_threshold=30), image, smooth_px=7)
+    mask = foreground_mask(
+        fit_background(image, ring_px=6, inset_px=4, var_threshold=30), image, smooth_px=7
+    )
     assert mask.max() == 0
 
 
@@ -52,4 +54,4 @@ def test_an_empty_pad_has_no_foreground():
 )
 def test_bad_input_is_refused(image, ring):
     with pytest.raises(ValueError):
-        empty_pad_frame(image, ring_px=ring)
+        empty_pad_frame(image, ring_px=ring, inset_px=1)

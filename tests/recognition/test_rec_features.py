@@ -51,5 +51,7 @@ def test_efd_refuses_a_degenerate_contour():
 
 
 def _contour(mask):
-    roi = extract_roi(mask, mask, min_area_px=10, blob_fraction=0.25, group_px=1, margin_px=0)
+    roi = extract_roi(
+        mask, mask, min_area_px=10, blob_fraction=0.25, group_px=1, edge_band_px=0, margin_px=0
+    )
     return roi.upright_contour

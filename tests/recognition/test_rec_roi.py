@@ -6,7 +6,13 @@ from conftest import instrument_mask, pad_image
 
 from rsn.recognition.roi import NoForegroundError, extract_roi
 
-OPTIONS = {"min_area_px": 100, "blob_fraction": 0.25, "group_px": 5, "margin_px": 2}
+OPTIONS = {
+    "min_area_px": 100,
+    "blob_fraction": 0.25,
+    "group_px": 5,
+    "edge_band_px": 10,
+    "margin_px": 2,
+}
 
 
 @pytest.mark.parametrize("angle", [0, 30, 75, 120, 200, 290])
@@ -62,3 +68,14 @@ def test_touching_the_border_is_flagged_not_refused():
 def test_mismatched_mask_is_refused():
     with pytest.raises(ValueError, match="differ in size"):
         extract_roi(np.zeros((5, 5), np.uint8), np.zeros((6, 5), np.uint8), **OPTIONS)
+
+
+def test_a_strip_along_the_border_is_dropped_but_an_instrument_reaching_it_is_kept():
+    mask = instrument_mask(200, 300, 2, angle_deg=0)
+    strip = mask.copy()
+    strip[:, 292:] = 255  # the pad's edge along the right border, larger than the instrument
+    roi = extract_roi(strip, strip, **OPTIONS)
+    assert roi.n_blobs == 1 and not roi.touches_border
+    assert roi.contour[:, 0].max() < 292
+    reaching = instrument_mask(200, 300, 0, angle_deg=0, center=(40, 100))
+    assert extract_roi(reaching, reaching, **OPTIONS).touches_border

@@ -3,13 +3,16 @@
 The paper records a frame of the empty pad, builds OpenCV's Gaussian-mixture background model
 (Zivkovic and van der Heijden, its reference [29]) from it and subtracts it from the frame that
 holds the instrument. The dataset has no empty-pad frame, so one is reconstructed from the
-image itself: the pad around the instrument. The outer ring of the image (``ring_px`` wide) is
-pad in almost every image; a quadratic illumination field is fitted to it per channel (robustly:
-ring pixels far from the first fit, such as an instrument touching the border or the pad's edge,
-are dropped and the field refitted). That smooth field is the empty-pad frame ``I_{t-1}``; the
-model learns it as its single frame, with the spread of the ring's inliers about the field as the
-initial variance (the pad's wrinkles and noise). The reconstruction uses nothing but colours
-relative to the image's own border, so it never sees the image's size or aspect ratio.
+image itself: the pad around the instrument. A ring just inside the image border (``ring_px``
+wide, ``inset_px`` in) is pad in almost every image; a quadratic illumination field is fitted
+to it per channel (robustly: ring pixels far from the first fit, such as an instrument touching
+the border, are dropped and the field refitted). That smooth field is the empty-pad frame
+``I_{t-1}``; the model learns it as its single frame, with the robust spread of the ring's
+inliers about the field as the initial variance (the pad's wrinkles and noise). The
+reconstruction uses nothing but colours relative to the image's own border, so it never sees
+the image's size or aspect ratio. On the robot the model would be built once per pad, from a
+real empty frame; here it is built per image (see ``bench/bench_recognition.py`` for both
+costs).
 """
 
 from __future__ import annotations
@@ -23,7 +26,7 @@ _VAR_MIN, _VAR_MAX = 4.0, 75.0
 _OUTLIER_SIGMAS = 3.0
 
 
-def empty_pad_frame(image: np.ndarray, *, ring_px: int) -> tuple[np.ndarray, float]:
+def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[np.ndarray, float]:
     """Reconstruct the empty pad behind `image` from its border ring.
 
     Parameters
@@ -32,21 +35,28 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int) -> tuple[np.ndarray, flo
         BGR pad image with an instrument.
     ring_px : int, keyword-only
         Width of the border ring taken as pad.
+    inset_px : int, keyword-only
+        The ring starts this far inside the border: the outermost pixels of many images are a
+        dark line (the pad's edge, the camera's vignetting), which would bend the fit.
 
     Returns
     -------
     frame : (H, W, 3) uint8
         The quadratic illumination field fitted to the ring's inlier pixels.
     variance : float
-        Mean per-channel variance of the inliers about the field (grey levels squared).
+        Mean per-channel robust variance of the inliers about the field (grey levels squared).
     """
     height, width = image.shape[:2]
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
-    if ring_px < 1 or 2 * ring_px >= min(height, width):
-        raise ValueError(f"ring_px={ring_px} does not fit a {height}x{width} image")
-    ring = np.ones((height, width), bool)
-    ring[ring_px:-ring_px, ring_px:-ring_px] = False
+    outer = inset_px + ring_px
+    if ring_px < 1 or inset_px < 0 or 2 * outer >= min(height, width):
+        raise ValueError(
+            f"ring_px={ring_px}, inset_px={inset_px} do not fit a {height}x{width} image"
+        )
+    ring = np.zeros((height, width), bool)
+    ring[inset_px : height - inset_px, inset_px : width - inset_px] = True
+    ring[outer:-outer, outer:-outer] = False
     ys, xs = np.nonzero(ring)
     design = _quadratic_design(xs, ys, width, height)
     colours = image[ys, xs].astype(np.float64)
@@ -60,11 +70,14 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int) -> tuple[np.ndarray, flo
     c = coefficients[:, None, None, :]
     field = c[0] + c[1] * u + c[2] * v + c[3] * u * u + c[4] * u * v + c[5] * v * v
     frame = np.clip(np.rint(field), 0, 255).astype(np.uint8)
-    return frame, float(np.mean(residual**2))
+    # A robust spread (median absolute residual): the ring's few odd pixels (a corner of fill
+    # left by a rotation, a speck) must not move the threshold, or cropping the border would.
+    sigma = 1.4826 * np.median(np.abs(residual), axis=0)
+    return frame, float(np.mean(sigma**2))
 
 
 def fit_background(
-    image: np.ndarray, *, ring_px: int, var_threshold: float
+    image: np.ndarray, *, ring_px: int, inset_px: int, var_threshold: float
 ) -> cv2.BackgroundSubtractorMOG2:
     """The Gaussian-mixture background model of the empty pad behind `image`.
 
@@ -72,7 +85,7 @@ def fit_background(
     ----------
     image : (H, W, 3) uint8
         BGR pad image with an instrument.
-    ring_px : int, keyword-only
+    ring_px, inset_px : int, keyword-only
         Border ring taken as pad (see :func:`empty_pad_frame`).
     var_threshold : float, keyword-only
         MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
@@ -88,10 +101,13 @@ def fit_background(
     than the pad for shadow, and that is exactly what the instruments' grey steel parts look like
     (they would be cut out of the foreground); the pad's own shadows are faint.
     """
-    frame, variance = empty_pad_frame(image, ring_px=ring_px)
+    frame, variance = empty_pad_frame(image, ring_px=ring_px, inset_px=inset_px)
     model = cv2.createBackgroundSubtractorMOG2(
         history=1, varThreshold=var_threshold, detectShadows=False
     )
+    # Learnt from one frame, every pixel's mixture holds a single Gaussian: one component gives
+    # the same masks as OpenCV's five at half the cost per frame.
+    model.setNMixtures(1)
     model.setVarInit(float(np.clip(variance, _VAR_MIN, _VAR_MAX)))
     model.apply(frame, learningRate=1.0)
     return model

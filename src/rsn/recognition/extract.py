@@ -48,7 +48,10 @@ def find_instrument(image: np.ndarray, params: Mapping[str, Any]) -> Roi:
     """
     background, roi = params["background"], params["roi"]
     model = fit_background(
-        image, ring_px=background["ring_px"], var_threshold=background["var_threshold"]
+        image,
+        ring_px=background["ring_px"],
+        inset_px=background["inset_px"],
+        var_threshold=background["var_threshold"],
     )
     mask = foreground_mask(model, image, smooth_px=background["smooth_px"])
     return extract_roi(
@@ -57,6 +60,7 @@ def find_instrument(image: np.ndarray, params: Mapping[str, Any]) -> Roi:
         min_area_px=roi["min_area_px"],
         blob_fraction=roi["blob_fraction"],
         group_px=roi["group_px"],
+        edge_band_px=roi["edge_band_px"],
         margin_px=roi["margin_px"],
     )
 

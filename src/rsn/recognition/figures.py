@@ -42,10 +42,9 @@ def figure10_panel(
         len(examples), len(titles), figsize=(2.6 * len(titles), 2.2 * len(examples)), squeeze=False
     )
     for row, (name, image) in enumerate(examples):
-        frame, _ = empty_pad_frame(image, ring_px=background["ring_px"])
-        model = fit_background(
-            image, ring_px=background["ring_px"], var_threshold=background["var_threshold"]
-        )
+        ring = {"ring_px": background["ring_px"], "inset_px": background["inset_px"]}
+        frame, _ = empty_pad_frame(image, **ring)
+        model = fit_background(image, **ring, var_threshold=background["var_threshold"])
         mask = foreground_mask(model, image, smooth_px=background["smooth_px"])
         panels: list[np.ndarray | None] = [image, frame, mask, None, None]
         try:

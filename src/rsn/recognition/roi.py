@@ -7,6 +7,8 @@ of the object's area than the lower half (the handle, where most of the mass is)
 Bad input is handled here, once, for every feature that needs the contour:
 
 * no foreground blob of at least ``min_area_px`` pixels: :class:`NoForegroundError`;
+* the pad's edge or the frame seen along a border: pieces wholly within ``edge_band_px`` of a
+  side are dropped;
 * several blobs: the largest is the instrument; ``n_blobs`` counts the blobs of at least
   ``blob_fraction`` of its area, so a caller can report images with more than one candidate;
 * the instrument touching the image border: kept (its visible part is what the camera saw) and
@@ -63,6 +65,7 @@ def extract_roi(
     min_area_px: int,
     blob_fraction: float,
     group_px: int,
+    edge_band_px: int,
     margin_px: int,
 ) -> Roi:
     """Find the instrument in `mask` and cut ``R`` out of `image`.
@@ -81,6 +84,10 @@ def extract_roi(
     group_px : int, keyword-only
         Foreground pieces closer than this are one blob (a closing of this size joins them; the
         contour is the joined blob's outline).
+    edge_band_px : int, keyword-only
+        Foreground pieces lying wholly within this distance of one image side are the pad's
+        edge or the camera's frame, not an instrument, and are dropped first (an instrument that
+        reaches the border also reaches far inside it).
     margin_px : int, keyword-only
         Pad-coloured border kept around the instrument in ``R``.
 
@@ -91,7 +98,7 @@ def extract_roi(
     """
     if mask.shape != image.shape[:2]:
         raise ValueError(f"mask {mask.shape} and image {image.shape} differ in size")
-    foreground = (mask > 0).astype(np.uint8)
+    foreground = _drop_edge_strips((mask > 0).astype(np.uint8), edge_band_px)
     # Steel parts close to the pad's colour can split an instrument into pieces; pieces closer
     # than group_px are one instrument, joined by a closing of that size.
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (group_px, group_px))
@@ -147,3 +154,16 @@ def extract_roi(
         n_blobs=n_blobs,
         touches_border=touches_border,
     )
+
+
+def _drop_edge_strips(foreground: np.ndarray, band: int) -> np.ndarray:
+    if band <= 0:
+        return foreground
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(foreground, connectivity=8)
+    height, width = foreground.shape
+    left, top = stats[1:, cv2.CC_STAT_LEFT], stats[1:, cv2.CC_STAT_TOP]
+    right = left + stats[1:, cv2.CC_STAT_WIDTH]
+    bottom = top + stats[1:, cv2.CC_STAT_HEIGHT]
+    strip = (right <= band) | (left >= width - band) | (bottom <= band) | (top >= height - band)
+    keep = np.concatenate([[False], ~strip])
+    return keep[labels].astype(np.uint8)

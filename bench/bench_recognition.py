@@ -1,0 +1,109 @@
+"""Inference cost of recognising one pad image: foreground -> ROI -> ROI-HOG -> RBF SVM.
+
+Baseline (same run): the paper's whole-image HOG alone (canvas crop, resize to 72 x 56, HOG) of
+the same images. Measured on one core (OpenCV and BLAS pinned to one thread), per image:
+
+* the background model of the empty pad (reconstructing the empty frame from the border ring
+  and training MOG2 on it): on the robot this is done once, before the instrument is placed,
+  so it is reported apart, not in the chain;
+* the chain: MOG2 foreground of the frame, contour, upright ROI, ROI-HOG, one RBF-SVM
+  prediction (one-vs-rest, standardised), with the model fitted on the cached ROI-HOG features
+  of every other original (``data/recognition``: run ``recognize_features`` first).
+
+Figures are the median of REPEATS passes over IMAGES images of the configured recognition store.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
+
+import statistics  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+from omegaconf import OmegaConf  # noqa: E402
+
+from rsn.imagestore import ImageStore  # noqa: E402
+from rsn.recognition.background import fit_background, foreground_mask  # noqa: E402
+from rsn.recognition.cache import input_store, read_features, read_index  # noqa: E402
+from rsn.recognition.classifiers import make_classifier  # noqa: E402
+from rsn.recognition.extract import whole_image_hog  # noqa: E402
+from rsn.recognition.features import hog_descriptor  # noqa: E402
+from rsn.recognition.roi import extract_roi  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+IMAGES, REPEATS = 100, 5
+
+
+def _median_ms(fn, items) -> float:
+    passes = []
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        for item in items:
+            fn(item)
+        passes.append((time.perf_counter() - start) / len(items))
+    return 1e3 * statistics.median(passes)
+
+
+def main() -> None:
+    cv2.setNumThreads(1)
+    cfg = OmegaConf.load(ROOT / "params.yaml")
+    os.chdir(ROOT)
+    rec = OmegaConf.to_container(cfg.recognition, resolve=True)
+    background, roi, roi_hog = rec["background"], rec["roi"], rec["roi_hog"]
+    store = ImageStore(input_store(cfg))
+    index = read_index(Path(cfg.paths.recognition))
+    features = read_features(Path(cfg.paths.recognition))["roi_hog"]
+
+    # IMAGES images from two groups (originals) of each class, whose groups the SVM never sees.
+    per_class = IMAGES // index["cls"].nunique()
+    held_out, picked = set(), []
+    for _, of_class in index.groupby("cls"):
+        groups = sorted(of_class["group"].unique())[:2]
+        held_out.update(groups)
+        candidates = of_class.index[of_class["group"].isin(groups)].to_numpy()
+        picked.append(candidates[np.linspace(0, len(candidates) - 1, per_class).astype(int)])
+    rows = np.concatenate(picked)
+    train = ~index["group"].isin(held_out).to_numpy() & np.isfinite(features).all(axis=1)
+    model = make_classifier("rbf_svm", random_state=0)
+    model.fit(features[train].astype(np.float64), index["cls"].to_numpy()[train])
+
+    images = [np.ascontiguousarray(store.get(int(i), "image")) for i in rows]
+    ring = {"ring_px": background["ring_px"], "inset_px": background["inset_px"]}
+
+    def build(image):
+        return fit_background(image, **ring, var_threshold=background["var_threshold"])
+
+    models = [build(image) for image in images]
+    hog_options = {k: roi_hog[k] for k in ("cell_px", "block_cells", "bins")}
+
+    def chain(pair):
+        subtractor, image = pair
+        mask = foreground_mask(subtractor, image, smooth_px=background["smooth_px"])
+        found = extract_roi(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), mask, **roi)
+        vector = hog_descriptor(found.image, size_wh=roi_hog["size_wh"], **hog_options)
+        return model.predict(vector[None])[0]
+
+    pairs = list(zip(models, images, strict=True))
+    predicted = np.array([chain(pair) for pair in pairs])
+    accuracy = float(np.mean(predicted == index["cls"].to_numpy()[rows]))
+
+    build_ms = _median_ms(build, images)
+    chain_ms = _median_ms(chain, pairs)
+    hog_ms = _median_ms(lambda image: whole_image_hog(image, rec), images)
+    print(f"recognition store: {input_store(cfg)}; {len(rows)} images, one core")
+    print(f"  RBF SVM: {int(train.sum())} training images, {len(held_out)} groups held out")
+    print(f"  background model of the empty pad (once per pad, apart): {build_ms:6.2f} ms")
+    print(f"  foreground -> ROI -> ROI-HOG -> RBF SVM:                  {chain_ms:6.2f} ms/image")
+    print(f"  baseline, whole-image HOG alone:                          {hog_ms:6.2f} ms/image")
+    print(f"  chain / HOG alone: {chain_ms / hog_ms:.2f}x (goal: chain <= 5 ms)")
+    print(f"  chain accuracy on these held-out images: {accuracy:.3f}")
+
+
+if __name__ == "__main__":
+    main()

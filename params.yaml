@@ -122,7 +122,6 @@ segmentation:
       - 120
   report:
     plot_points: 200
-    examples: 4
 grasp:
   trials_per_instrument: 10
   protocols:
@@ -415,6 +414,8 @@ report:
   - grasp_pose_figure
   - recognize_features
   - recognize_evaluate
+  - recognize_search
+  - report
 tracking:
   enabled: true
   uri: sqlite:///mlflow.db

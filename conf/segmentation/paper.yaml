@@ -44,7 +44,7 @@ baselines:
   frames_per_original: 1
   # Working resolution of both baselines (their masks are scaled back for scoring).
   scale: 0.5
-  # Frames (of the baseline subset) whose masks are kept for the example figure.
+  # Frames (of the baseline subset) whose masks are kept and drawn in the example figure.
   examples: 4
   grabcut:
     iterations: 3
@@ -66,4 +66,3 @@ baselines:
 report:
   # Points kept per PR curve in the plot data (the metrics use every threshold).
   plot_points: 200
-  examples: 4

@@ -21,11 +21,22 @@ def test_seed_of_a_c_shaped_pile_lies_on_the_pile():
 def test_grabcut_recovers_a_uniform_blob(blob_frame):
     color, truth, mayo = blob_frame
     seeds = pile_seeds(truth.astype(np.uint8))
-    masks = grabcut_sweep(color, seeds, mayo, radii=[10, 20], iterations=3, scale=1.0)
+    masks = grabcut_sweep(color, seeds, mayo, radii=[10, 20], iterations=3, scale=1.0, seed=1)
     assert len(masks) == 2 and masks[0].shape == truth.shape
     assert all(mask_iou(mask, truth) > 0.9 for mask in masks)
-    half = grabcut_sweep(color, seeds, mayo, radii=[20], iterations=3, scale=0.5)[0]
+    half = grabcut_sweep(color, seeds, mayo, radii=[20], iterations=3, scale=0.5, seed=1)[0]
     assert mask_iou(half, truth) > 0.85
+
+
+def test_grabcut_does_not_depend_on_what_ran_before(blob_frame):
+    color, truth, mayo = blob_frame
+    color = color.copy()
+    color[truth] = np.random.default_rng(3).integers(90, 200, (truth.sum(), 3))
+    seeds = pile_seeds(truth.astype(np.uint8))
+    options = {"radii": [6], "iterations": 2, "scale": 1.0, "seed": 7}
+    first = grabcut_sweep(color, seeds, mayo, **options)[0]
+    grabcut_sweep(color, seeds, mayo, **{**options, "seed": 8})  # moves OpenCV's generator on
+    assert np.array_equal(first, grabcut_sweep(color, seeds, mayo, **options)[0])
 
 
 def test_snake_grows_from_the_marker_and_stops_at_the_edge(blob_frame):

@@ -36,12 +36,16 @@ def test_pipeline_end_to_end(tmp_path, synthetic_store, seg_config):
     for name in ("figure4_mayo", "figure5_codebooks", "figure11_pr", "examples"):
         assert (reports / "figures" / f"{name}.png").stat().st_size > 1000
     curve = pd.read_csv(reports / "pr" / "grouped_grabcut.csv")
-    assert list(curve.columns[:2]) == ["recall", "precision"] and len(curve) == 3
+    assert list(curve.columns[:2]) == ["recall", "precision"]
+    assert len(curve) == len(cfg.segmentation.baselines.grabcut.seed_radii)
     assert result["artifacts"]
 
     # Same config, same numbers.
     again = proposed.run(cfg)
     assert again["metrics"]["grouped"] == first["metrics"]["grouped"]
+    counts = (tmp_path / "seg" / "grabcut" / "counts.csv").read_text()
+    baseline_runs.run_grabcut(cfg)
+    assert (tmp_path / "seg" / "grabcut" / "counts.csv").read_text() == counts
 
     # Codebooks from another configuration are refused by the report.
     with pytest.raises(ValueError, match="trained with another configuration"):

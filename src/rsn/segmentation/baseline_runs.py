@@ -21,6 +21,7 @@ from tqdm import tqdm
 
 from rsn.imagestore import ImageStore
 from rsn.io import atomic_path, write_json
+from rsn.seeding import int_seed
 from rsn.segmentation.baselines import grabcut_sweep, pile_seeds, snake_sweep
 from rsn.segmentation.folds import example_samples, frame_assignments
 from rsn.segmentation.frames import load_frame
@@ -37,7 +38,7 @@ def swept_values(settings: dict, method: str) -> list[float]:
     return [float(n) for n in baselines["snake"]["checkpoints"]]
 
 
-def _segment(frame, mayo: np.ndarray, method: str, settings: dict) -> list[np.ndarray]:
+def _segment(frame, sample: int, mayo: np.ndarray, method: str, settings: dict) -> list[np.ndarray]:
     baselines = settings["baselines"]
     seeds = pile_seeds(frame.pile)
     if len(seeds) == 0:
@@ -51,6 +52,7 @@ def _segment(frame, mayo: np.ndarray, method: str, settings: dict) -> list[np.nd
             radii=options["seed_radii"],
             iterations=int(options["iterations"]),
             scale=float(baselines["scale"]),
+            seed=int_seed(settings["seed"], "grabcut", sample),
         )
     options = baselines["snake"]
     return snake_sweep(
@@ -75,7 +77,7 @@ def _frame(store_path: str, sample: int, method: str, settings: dict, keep: bool
         threshold=settings["mayo"]["threshold"],
         min_area_fraction=settings["mayo"]["min_area_fraction"],
     )
-    masks = _segment(frame, mayo, method, settings)
+    masks = _segment(frame, sample, mayo, method, settings)
     region, truth = frame.region, frame.truth
     pixels = int(region.sum())
     rows = [
@@ -96,7 +98,7 @@ def _frame(store_path: str, sample: int, method: str, settings: dict, keep: bool
 def run_baseline(cfg: DictConfig, method: str) -> dict[str, Any]:
     """Run baseline `method` (``"grabcut"`` or ``"snake"``) on the baseline frames."""
     start = time.perf_counter()
-    settings = OmegaConf.to_container(cfg.segmentation, resolve=True)
+    settings = {**OmegaConf.to_container(cfg.segmentation, resolve=True), "seed": int(cfg.seed)}
     store = ImageStore(cfg.paths.segmentation_set)
     assignments = frame_assignments(store.index, cfg)
     subset = np.flatnonzero(assignments["baseline"].to_numpy())

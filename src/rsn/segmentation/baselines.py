@@ -66,6 +66,7 @@ def grabcut_sweep(
     radii: Sequence[float],
     iterations: int,
     scale: float,
+    seed: int,
 ) -> list[np.ndarray]:
     """grabCut masks, one per marker radius.
 
@@ -82,6 +83,10 @@ def grabcut_sweep(
         grabCut iterations per run.
     scale : float, keyword-only
         Working resolution relative to the frame.
+    seed : int, keyword-only
+        Seed of OpenCV's generator, set before each run: grabCut's k-means++ initialisation
+        draws from the calling thread's generator, whose state otherwise depends on whatever ran
+        before in that worker process.
 
     Returns
     -------
@@ -96,6 +101,7 @@ def grabcut_sweep(
         marker[_discs(inside.shape, scaled_seeds, max(1, round(radius * scale)))] = cv2.GC_FGD
         background_model = np.zeros((1, 65), np.float64)
         foreground_model = np.zeros((1, 65), np.float64)
+        cv2.setRNGSeed(seed)
         cv2.grabCut(
             small,
             marker,

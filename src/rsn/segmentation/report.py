@@ -12,6 +12,7 @@ test frame, ``proposed_baseline_frames`` on the frames the baselines ran on.
 
 from __future__ import annotations
 
+import json
 import logging
 from pathlib import Path
 from typing import Any
@@ -39,6 +40,7 @@ from rsn.segmentation.proposed import codebook_stamp
 
 log = logging.getLogger(__name__)
 BASELINES = {"grabcut": "seed_radius_px", "snake": "iterations"}
+METHOD_TITLES = {"grabcut": "grabCut", "snake": "snake"}
 
 
 def _proposed_curves(
@@ -171,8 +173,6 @@ def run(cfg: DictConfig) -> dict[str, Any]:
 
 
 def _read_json(path: Path) -> dict:
-    import json
-
     if not path.is_file():
         raise ValueError(f"{path}: missing (run stage segment_proposed)")
     return json.loads(path.read_text(encoding="utf-8"))
@@ -185,7 +185,7 @@ def _figures(cfg, store, assignments, subset, baselines, metrics, plotted) -> li
         "threshold": seg.mayo.threshold,
         "min_area_fraction": float(seg.mayo.min_area_fraction),
     }
-    examples = example_samples(subset, int(seg.report.examples))
+    examples = example_samples(subset, int(seg.baselines.examples))
     first = load_frame(store, int(examples[0]))
     paths = [
         figures.figure4(
@@ -218,18 +218,14 @@ def _figures(cfg, store, assignments, subset, baselines, metrics, plotted) -> li
             "proposed": segment_frame(frame.color, mask_histogram(table, threshold), mayo) > 0,
         }
         for method in BASELINES:
-            table_, masks = baselines[method]
-            stored = masks.get(str(sample))
+            masks = baselines[method][1]
+            stored = masks[str(sample)]
             params = masks["params"]
             best = int(np.argmin(np.abs(params - metrics[split][method]["param"])))
-            if stored is not None:
-                row[METHOD_TITLES[method]] = (
-                    np.unpackbits(stored[best], axis=-1, count=frame.color.shape[1]) > 0
-                )
+            row[METHOD_TITLES[method]] = (
+                np.unpackbits(stored[best], axis=-1, count=frame.color.shape[1]) > 0
+            )
         rows.append(row)
         titles.append(f"sample {sample}")
     paths.append(figures.example_grid(rows, titles, folder / "examples.png"))
     return paths
-
-
-METHOD_TITLES = {"grabcut": "grabCut", "snake": "snake"}

@@ -43,14 +43,14 @@ def trace_folder(cfg: DictConfig) -> Path:
 
 
 def _figure8_trace(traces: list[pd.DataFrame]) -> pd.DataFrame:
-    # The RG trial with the most contact peaks among the successful single picks (the paper's
-    # Figure 8 shows first contact, a contact after correcting, and the final stable one).
+    # A successful single-pick RG trial with as close to three contact peaks as there is (the
+    # paper's Figure 8: first contact, a contact after correcting, the final stable one).
     candidates = [t for t in traces if t["protocol"].iloc[0] == "rg"] or traces
     return max(
         candidates,
         key=lambda t: (
             int(t["n_picked"].iloc[0]) == 1,
-            len(contact_peaks(t)),
+            -abs(len(contact_peaks(t)) - 3),
             str(t["trial"].iloc[0]),
         ),
     )

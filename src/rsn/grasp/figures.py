@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from rsn.grasp.instruments import TYPES  # noqa: E402
 from rsn.grasp.pose import PoseEstimate  # noqa: E402
 from rsn.grasp.traces import NORMALISED  # noqa: E402
 from rsn.io import atomic_path  # noqa: E402
@@ -73,7 +74,7 @@ def pose_figure(
     axes[4].set_ylabel("normalised height (depth / 255)")
     call = "standing" if pose.standing(sigma_ref) else "flat"
     axes[4].set_title(
-        f"(e) profile: sigma_h = {pose.sigma_h:.4f} ({call}, sigma_ref {sigma_ref:.4f})", fontsize=9
+        f"(e) sigma_h {pose.sigma_h:.4f}: {call} (sigma_ref {sigma_ref:.4f})", fontsize=9
     )
     figure.suptitle(title, fontsize=10)
     figure.tight_layout()
@@ -90,7 +91,9 @@ def trace_figure(path: str | os.PathLike, trace: pd.DataFrame, peaks: np.ndarray
     axis.plot(time, total / 4, color="black", lw=0.8, ls="--", label="mean")
     for k, row in enumerate(peaks):
         axis.axvline(time[row], color="grey", lw=0.7, ls=":")
-        axis.annotate(f"contact {k + 1}", (time[row], 1.02), fontsize=7, ha="center")
+        axis.annotate(
+            f"contact {k + 1}", (time[row], 1.02 + 0.04 * (k % 2)), fontsize=7, ha="center"
+        )
     phases = trace["phase"].to_numpy()
     changes = np.flatnonzero(phases[1:] != phases[:-1]) + 1
     for begin, stop in zip(np.r_[0, changes], np.r_[changes, len(phases)], strict=True):
@@ -98,7 +101,7 @@ def trace_figure(path: str | os.PathLike, trace: pd.DataFrame, peaks: np.ndarray
             axis.axvspan(
                 time[begin], time[min(stop, len(time) - 1)], color="tab:purple", alpha=0.08
             )
-    axis.set_ylim(-0.02, 1.1)
+    axis.set_ylim(-0.02, 1.12)
     axis.set_xlabel("time (s)")
     axis.set_ylabel("normalised force (eq. 6)")
     picked = int(trace["n_picked"].iloc[0])
@@ -118,7 +121,8 @@ def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> Non
     per_instrument : pandas.DataFrame
         Columns instrument, protocol, success_rate, false_alarm_rate.
     """
-    instruments = list(dict.fromkeys(per_instrument["instrument"]))
+    present = set(per_instrument["instrument"])
+    instruments = [t for t in TYPES if t in present] + sorted(present - set(TYPES))
     x = np.arange(len(instruments))
     figure, axis = plt.subplots(figsize=(7.5, 3.8))
     for offset, (protocol, colour) in zip(
@@ -141,7 +145,7 @@ def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> Non
             "v",
             color="tab:red",
             ms=6,
-            label=f"{protocol.upper()} false alarms" if protocol == "rg" else None,
+            label="false alarms (share of successes)" if protocol == "rg" else None,
         )
     axis.set_xticks(x, instruments)
     axis.set_ylim(0, 1.05)

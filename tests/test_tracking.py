@@ -45,3 +45,21 @@ def test_an_unusable_store_never_fails_the_stage(monkeypatch: pytest.MonkeyPatch
         run.log_metrics({"a": 1})
         ran = True
     assert ran and run.run_id is None
+
+
+def test_a_failing_stage_is_recorded_failed_with_all_its_params(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("MLFLOW_TRACKING_URI", raising=False)
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    config = {"group": {f"key{i:03d}": i for i in range(250)}}
+    with (
+        pytest.raises(RuntimeError),
+        stage_run("grasp", config, {"enabled": True, "uri": uri, "experiment": "t"}) as run,
+    ):
+        raise RuntimeError("stage failed")
+    import mlflow
+
+    stored = mlflow.MlflowClient(uri).get_run(run.run_id)
+    assert stored.info.status == "FAILED"
+    assert len(stored.data.params) == 250 and stored.data.params["group.key249"] == "249"

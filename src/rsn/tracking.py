@@ -1,8 +1,10 @@
 """MLflow tracking for pipeline stages: one run per stage execution.
 
 The stage's own outputs never depend on tracking: every MLflow call is guarded, and a failing
-store (unreachable server, locked database) costs a warning, not the stage. ``mlflow`` is
-imported lazily because importing it takes seconds, which library modules must not pay.
+store (unreachable server, locked database) costs a warning, not the stage. Importing ``mlflow``
+and opening the store take seconds, so library modules never import it, and a stage does both
+in a background thread while it computes; what it logs is buffered and sent in batches when
+the stage ends.
 
 The store is ``cfg.tracking.uri`` (default: the embedded ``sqlite:///mlflow.db`` at the repository
 root, git-ignored) unless the environment variable ``MLFLOW_TRACKING_URI`` is set.
@@ -14,6 +16,8 @@ import contextlib
 import logging
 import os
 import subprocess
+import threading
+import time
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -60,34 +64,87 @@ def git_commit() -> str:
 
 
 class StageRun:
-    """Handle on the active MLflow run; every method is a no-op when tracking is off or broken."""
+    """Buffer of what one stage logs, sent to MLflow when the stage ends.
 
-    def __init__(self, mlflow: Any | None) -> None:
-        self._mlflow = mlflow
+    Every method is a no-op when tracking is off; a store that cannot be opened or written
+    costs one warning.
+    """
+
+    def __init__(self, opener: _Opener | None) -> None:
+        self._opener = opener
+        self._metrics: dict[str, float] = {}
+        self._artifacts: list[Path] = []
         self.run_id: str | None = None
-
-    def _guard(self, what: str, fn, *args, **kwargs) -> None:
-        if self._mlflow is None:
-            return
-        try:
-            fn(*args, **kwargs)
-        except Exception as error:  # noqa: BLE001 - tracking must never fail the stage
-            log.warning("MLflow %s failed (%s); the stage's outputs are unaffected", what, error)
 
     def log_metrics(self, metrics: Mapping[str, Any]) -> None:
         """Log every finite numeric leaf of the (nested) `metrics`."""
-        if self._mlflow is not None:
-            self._guard("log_metrics", self._mlflow.log_metrics, numeric_leaves(metrics))
+        self._metrics.update(numeric_leaves(metrics))
 
     def log_artifact(self, path: str | os.PathLike) -> None:
-        """Log a file or a folder as run artifacts."""
-        if self._mlflow is None:
+        """Log a file, or a folder as a folder of artifacts."""
+        self._artifacts.append(Path(path))
+
+    def _close(self, status: str, params: dict[str, str]) -> None:
+        if self._opener is None:
             return
-        path = Path(path)
-        if path.is_dir():
-            self._guard("log_artifacts", self._mlflow.log_artifacts, str(path), path.name)
-        elif path.exists():
-            self._guard("log_artifact", self._mlflow.log_artifact, str(path))
+        self._opener.join()
+        if self._opener.error is not None:
+            log.warning("MLflow unavailable (%s); continuing without tracking", self._opener.error)
+            return
+        client, run_id = self._opener.client, self._opener.run_id
+        try:
+            from mlflow.entities import Metric, Param
+
+            stamp = int(time.time() * 1000)
+            items = [Param(key, value) for key, value in params.items()]
+            for start in range(0, len(items), _MAX_PARAMS_PER_BATCH):
+                client.log_batch(run_id, params=items[start : start + _MAX_PARAMS_PER_BATCH])
+            metrics = [Metric(key, value, stamp, 0) for key, value in self._metrics.items()]
+            for start in range(0, len(metrics), _MAX_METRICS_PER_BATCH):
+                client.log_batch(run_id, metrics=metrics[start : start + _MAX_METRICS_PER_BATCH])
+            for path in self._artifacts:
+                if path.is_dir():
+                    client.log_artifacts(run_id, str(path), path.name)
+                elif path.exists():
+                    client.log_artifact(run_id, str(path))
+            client.set_terminated(run_id, status)
+        except Exception as error:  # noqa: BLE001 - tracking must never fail the stage
+            log.warning("MLflow logging failed (%s); the stage's outputs are unaffected", error)
+            return
+        self.run_id = run_id
+
+
+_MAX_PARAMS_PER_BATCH = 100
+_MAX_METRICS_PER_BATCH = 1000
+
+
+class _Opener(threading.Thread):
+    """Imports mlflow, opens the store and creates the run, off the stage's critical path."""
+
+    def __init__(self, uri: str, experiment: str, stage: str) -> None:
+        super().__init__(name="mlflow-opener", daemon=True)
+        self.uri, self.experiment, self.stage = uri, experiment, stage
+        self.client: Any = None
+        self.run_id: str | None = None
+        self.error: Exception | None = None
+
+    def run(self) -> None:
+        try:
+            import mlflow
+
+            self.client = mlflow.MlflowClient(self.uri)
+            with _creation_lock(self.uri):
+                found = self.client.get_experiment_by_name(self.experiment)
+                experiment_id = (
+                    found.experiment_id if found else self.client.create_experiment(self.experiment)
+                )
+            self.run_id = self.client.create_run(
+                experiment_id,
+                run_name=self.stage,
+                tags={"git.commit": git_commit(), "dvc.stage": self.stage},
+            ).info.run_id
+        except Exception as error:  # noqa: BLE001 - tracking must never fail the stage
+            self.error = error
 
 
 def _creation_lock(uri: str):
@@ -112,7 +169,7 @@ def _params(config: Mapping[str, Any]) -> dict[str, str]:
 def stage_run(
     stage: str, config: Mapping[str, Any], tracking: Mapping[str, Any]
 ) -> Iterator[StageRun]:
-    """Open an MLflow run named after `stage`, logging `config` as its params.
+    """Track the block as one MLflow run named after `stage`, with `config` as its params.
 
     Parameters
     ----------
@@ -121,32 +178,24 @@ def stage_run(
     config : mapping
         The stage's resolved configuration (logged flattened as params).
     tracking : mapping
-        ``{"enabled": bool, "uri": str, "experiment": str}`` (``conf/tracking/``).
+        ``{"enabled": bool, "uri": str, "experiment": str}`` (``conf/tracking/``); the
+        environment variable ``MLFLOW_TRACKING_URI`` overrides ``uri``.
+
+    Notes
+    -----
+    The run is FINISHED when the block completes and FAILED when it raises; its ``run_id`` is
+    set on the yielded handle once the block has ended and the run was recorded.
     """
     if not tracking.get("enabled", True):
         yield StageRun(None)
         return
     uri = os.environ.get("MLFLOW_TRACKING_URI") or tracking["uri"]
-    try:
-        import mlflow
-
-        mlflow.set_tracking_uri(uri)
-        with _creation_lock(uri):
-            mlflow.set_experiment(tracking["experiment"])
-        active = mlflow.start_run(
-            run_name=stage,
-            tags={"git.commit": git_commit(), "dvc.stage": stage},
-        )
-    except Exception as error:  # noqa: BLE001 - tracking must never fail the stage
-        log.warning("MLflow unavailable (%s); continuing without tracking", error)
-        yield StageRun(None)
-        return
-    run = StageRun(mlflow)
-    run.run_id = active.info.run_id
-    run._guard("log_params", mlflow.log_params, _params(config))
+    opener = _Opener(uri, tracking["experiment"], stage)
+    opener.start()
+    run = StageRun(opener)
     status = "FAILED"
     try:
         yield run
         status = "FINISHED"
     finally:
-        run._guard("end_run", mlflow.end_run, status)
+        run._close(status, _params(config))

@@ -345,6 +345,28 @@ stages:
       - ${paths.grasp_figures}/fig6_pose.png:
           cache: false
 
+  report:
+    cmd: python stages/report.py --params params.yaml
+    deps:
+      - stages/report.py
+      - src/rsn/report.py
+      - ${paths.augment_reports}/segmentation.json
+      - ${paths.augment_reports}/recognition.json
+      - ${paths.segmentation_reports}/metrics.json
+      - ${paths.segmentation_reports}/figures
+      - ${paths.grasp_metrics}
+      - ${paths.grasp_figures}
+      - ${paths.recognition_reports}/metrics.json
+      - ${paths.recognition_reports}/figures
+    params:
+      - report
+      - profile
+    outs:
+      - ${paths.report_md}:
+          cache: false
+      - ${paths.report_html}:
+          cache: false
+
 metrics:
   - ${paths.augment_reports}/segmentation.json
   - ${paths.augment_reports}/recognition.json

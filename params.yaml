@@ -131,7 +131,7 @@ grasp:
   logs: null
   n_jobs: 2
   standing_fraction: 0.4
-  settle_s: 0.6
+  settle_s: 0.5
   validation:
     scenes: 60
   rig:
@@ -190,10 +190,10 @@ grasp:
     gain_decay: 0.5
     max_corrections: 4
     retreat_mm: 4
-    move_s: 0.6
+    move_s: 0.4
     lift_mm: 60
-    lift_s: 0.8
-    transfer_s: 1.2
+    lift_s: 0.6
+    transfer_s: 1.0
     release_height_mm: 25
   figure:
     original: 1

@@ -38,5 +38,59 @@ experiments:
       - {label: "segmentation samples", paper: 480, key: samples}
       - {label: "colour PSNR vs image_rotated (dB, mean)", paper: null, key: vs_published.color_psnr_db.mean}
       - {label: "label mean IoU vs image_rotated", paper: null, key: vs_published.label_mean_iou.mean}
-figures: []
-stages: [download, augment_segmentation, augment_recognition]
+# Every figure of the paper that the pipeline reproduces (S*: our additions).
+figures:
+  - number: "4"
+    title: Mayo segmentation
+    caption: "Raw depth image I_D, the Otsu foreground mask M_fg and the mayo mask M_mayo chosen by rectangularity."
+    config: segmentation.mayo
+    path: ${paths.segmentation_reports}/figures/figure4_mayo.png
+  - number: "5"
+    title: Codebook clusters
+    caption: "GMM codebook entries of the foreground and background classes: weight w_k and hue-saturation histogram hist_k of each, with the cluster's average patch."
+    config: segmentation.codebook
+    path: ${paths.segmentation_reports}/figures/figure5_codebooks.png
+  - number: "6"
+    title: Pose estimation
+    caption: "A pile's mask, colour and depth; Hough lines, the perpendicular scanning line through the centroid and the initial grasp point; the depth profile along that line and sigma_h against sigma_ref."
+    config: grasp
+    path: ${paths.grasp_figures}/fig6_pose.png
+  - number: "8"
+    title: Force readings of one reactive pick
+    caption: "The four normalised sensor forces (eq. 6) of one reactive grasp in the rig, with its contact peaks."
+    config: grasp
+    path: ${paths.grasp_figures}/fig8_trace.png
+  - number: "10"
+    title: Instrument recognition framework
+    caption: "Foreground from the background model, contour, major axis, upright rotation, handle-down flip and the ROI image R, for one example of each class."
+    config: recognition
+    path: ${paths.recognition_reports}/figures/figure10.png
+  - number: "11"
+    title: Precision-recall curves
+    caption: "The proposed weighted-backprojection segmentation against grabCut and the morphological snake; AUC and max F1 in the legend, stars at max F1."
+    config: segmentation
+    path: ${paths.segmentation_reports}/figures/figure11_pr.png
+  - number: "13"
+    title: Picking success rate
+    caption: "Per-instrument pick success, reactive grasping (RG) against open-loop grasping (OLG), in the pybullet rig."
+    config: grasp
+    path: ${paths.grasp_figures}/fig13_success.png
+  - number: "14"
+    title: Recognition accuracy
+    caption: "Accuracy of HOG, EFD and ROI-HOG features with five classifiers (grouped 5-fold CV, mean and standard deviation), with the average and maximum over classifiers."
+    config: recognition
+    path: ${paths.recognition_reports}/figures/figure14.png
+  - number: "S1"
+    title: Example segmentations
+    caption: "Test-fold images segmented by the three methods at their max-F1 thresholds, next to the ground truth."
+    config: segmentation
+    path: ${paths.segmentation_reports}/figures/examples.png
+  - number: "S2"
+    title: Confusion matrix of the best recognition model
+    caption: "Out-of-fold predictions of the best (feature, classifier) pair."
+    config: recognition
+    path: ${paths.recognition_reports}/figures/confusion.png
+# Stages whose provenance (DVC hash, MLflow run, wall time) the report lists.
+stages: [download, augment_segmentation, augment_recognition, segment_proposed, segment_grabcut,
+  segment_snake, segment_report, grasp_calibrate_sigma, grasp_simulate, grasp_analyse,
+  grasp_pose_figure, recognize_features, recognize_evaluate, recognize_search, report]

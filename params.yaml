@@ -191,8 +191,8 @@ grasp:
     max_corrections: 4
     retreat_mm: 4
     move_s: 0.4
-    lift_mm: 60
-    lift_s: 0.6
+    lift_mm: 120
+    lift_s: 0.8
     transfer_s: 1.0
     release_height_mm: 25
   figure:

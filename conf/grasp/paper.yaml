@@ -13,7 +13,7 @@ n_jobs: 2
 # Figure 12 tray has both; it gives no share.
 standing_fraction: 0.4
 # Simulated seconds the piles settle before the camera looks.
-settle_s: 0.6
+settle_s: 0.5
 
 # sigma_ref is "chosen optimally based on a separate validation dataset": rig scenes whose
 # flat/standing truth is known, drawn from their own random stream (not the trials' scenes).
@@ -103,10 +103,11 @@ control:
   gain_decay: 0.5
   max_corrections: 4
   retreat_mm: 4
-  move_s: 0.6
-  lift_mm: 60
+  move_s: 0.4
+  # Lift well clear of the piles (standing groups are up to ~37 mm tall) before moving across.
+  lift_mm: 120
   lift_s: 0.8
-  transfer_s: 1.2
+  transfer_s: 1.0
   release_height_mm: 25
 
 figure:

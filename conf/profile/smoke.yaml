@@ -22,6 +22,6 @@ segmentation:
 grasp:
   trials_per_instrument: 2
   validation:
-    scenes: 10
+    scenes: 6
 recognition:
   folds: 2

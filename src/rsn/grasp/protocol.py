@@ -294,12 +294,13 @@ def run_trial(
             recorder.log(effector, "grasp", effector.hold())
         lift = effector.position + np.array([0.0, 0.0, control["lift_mm"] / 1000])
         _travel(effector, recorder, "lift", lift, effector.rotation.copy(), control["lift_s"])
-        above_pad = np.array([PAD_CENTRE[0], PAD_CENTRE[1], 0.08])
+        # Across at the lift height, so that what hangs from the magnet clears the other piles.
+        above_pad = np.array([PAD_CENTRE[0], PAD_CENTRE[1], max(lift[2], 0.08)])
         _travel(effector, recorder, "transfer", above_pad, VERTICAL, control["transfer_s"])
         low = np.array([PAD_CENTRE[0], PAD_CENTRE[1], control["release_height_mm"] / 1000])
-        _travel(effector, recorder, "transfer", low, VERTICAL, 0.4)
+        _travel(effector, recorder, "transfer", low, VERTICAL, 0.6)
         effector.magnet_on = False
-        for _ in range(3):
+        for _ in range(2):
             recorder.log(effector, "release", effector.hold())
         picked = [layout.placements[i].name for i in on_pad(client, bodies)]
         sim_time = effector.time

@@ -45,6 +45,7 @@ DISC_GROUP = 4  # collision group of the magnet disc
 RAY_BACKSET = 0.002  # face rays start this far inside the disc, to see touching steel
 CONTACT_GAP = 0.0005  # a face ray whose surface is this close is part of the contact footprint
 LOAD_EVERY = 4  # the sensors' loads are computed every 4th physics step and averaged
+CAST_EVERY = 2  # the energised magnet's rays are recast every 2nd step (1/240 s), reused between
 SCENE_GROUPS = 1 | 2  # Bullet's default groups of dynamic and static bodies
 
 
@@ -314,7 +315,7 @@ class EndEffector:
             position ``(3,)`` and frame ``(3, 3)``.
         """
         steps = self.params.steps_per_sample
-        loads, reads = np.zeros(4), 0
+        loads, reads, hits = np.zeros(4), 0, []
         for k in range(1, steps + 1):
             self.position, self.rotation = target(k / steps)
             centre, quaternion = self._body_pose(self.position, self.rotation)
@@ -326,7 +327,8 @@ class EndEffector:
                 physicsClientId=self.client,
             )
             read = k % LOAD_EVERY == 0
-            hits = self._cast() if (self.magnet_on or read) else []
+            if read or (self.magnet_on and (k % CAST_EVERY == 0 or not hits)):
+                hits = self._cast()
             reactions = self._apply_magnet(hits) if self.magnet_on else []
             pb.stepSimulation(physicsClientId=self.client)
             if read:

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pandas as pd
 from joblib import Parallel, delayed
 from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
@@ -128,24 +129,19 @@ def _chunks(items: list[int], count: int) -> list[list[int]]:
     return [chunk.tolist() for chunk in np.array_split(np.asarray(items), count) if chunk.size]
 
 
-def run(cfg: DictConfig) -> dict[str, Any]:
-    """Stage ``segment_proposed`` (see the module docstring)."""
-    start = time.perf_counter()
-    seg = cfg.segmentation
-    settings = OmegaConf.to_container(seg, resolve=True)
-    store = ImageStore(cfg.paths.segmentation_set)
-    assignments = frame_assignments(store.index, cfg)
-    n_jobs = int(seg.n_jobs)
+def _all_frames(store: ImageStore, settings: dict, seed: int) -> list[dict]:
     samples = list(range(len(store)))
-    work = Parallel(n_jobs=n_jobs, return_as="generator")(
-        delayed(_frame_pass)(str(store.path), chunk, settings, int(cfg.seed))
-        for chunk in _chunks(samples, max(1, len(samples) // 8))
+    chunks = _chunks(samples, max(1, len(samples) // 8))
+    work = Parallel(n_jobs=int(settings["n_jobs"]), return_as="generator")(
+        delayed(_frame_pass)(str(store.path), chunk, settings, seed) for chunk in chunks
     )
-    frames = [
-        r for chunk in tqdm(work, desc="frames", total=max(1, len(samples) // 8)) for r in chunk
-    ]
-    frame_time = time.perf_counter() - start
+    return [result for chunk in tqdm(work, desc="frames", total=len(chunks)) for result in chunk]
 
+
+def _fit_codebooks(
+    frames: list[dict], assignments: pd.DataFrame, settings: dict, seed: int, store: ImageStore
+) -> dict[tuple[str, int, str], Codebook]:
+    """Every (split, fold, role) codebook, fitted on the patches of the fold's training frames."""
     patch_sample = {
         role: np.concatenate(
             [np.full(len(f["patches"][role]["features"]), f["sample"]) for f in frames]
@@ -159,35 +155,33 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         }
         for role in ROLES
     }
-    folds = int(seg.folds)
-    tasks = []
+    keys, jobs = [], []
     for split in SPLITS:
         fold_of = assignments[f"fold_{split}"].to_numpy()
-        for fold in range(folds):
+        for fold in range(int(settings["folds"])):
             train = {role: np.flatnonzero(fold_of[patch_sample[role]] != fold) for role in ROLES}
             total = sum(len(rows) for rows in train.values())
             for role in ROLES:
-                tasks.append(
-                    (
-                        (split, fold, role),
-                        delayed(_fit)(
-                            patches[role],
-                            train[role],
-                            len(train[role]) / max(total, 1),
-                            settings,
-                            int_seed(cfg.seed, "gmm", split, fold, role),
-                            f"{store.path}: split {split} fold {fold} {role}",
-                        ),
+                keys.append((split, fold, role))
+                jobs.append(
+                    delayed(_fit)(
+                        patches[role],
+                        train[role],
+                        len(train[role]) / max(total, 1),
+                        settings,
+                        int_seed(seed, "gmm", split, fold, role),
+                        f"{store.path}: split {split} fold {fold} {role}",
                     )
                 )
-    fitted = Parallel(n_jobs=n_jobs, return_as="generator")(job for _, job in tasks)
-    books = dict(
-        zip(
-            [key for key, _ in tasks], tqdm(fitted, desc="codebooks", total=len(tasks)), strict=True
-        )
-    )
-    fit_time = time.perf_counter() - start - frame_time
+    fitted = Parallel(n_jobs=int(settings["n_jobs"]), return_as="generator")(jobs)
+    return dict(zip(keys, tqdm(fitted, desc="codebooks", total=len(jobs)), strict=True))
 
+
+def _score(
+    frames: list[dict], books: dict, assignments: pd.DataFrame, settings: dict
+) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """Per split: the folds' ratio tables and pixel counts, and a first summary of the curves."""
+    folds = int(settings["folds"])
     positives = np.stack([f["positives"] for f in frames])
     negatives = np.stack([f["negatives"] for f in frames])
     baseline = assignments["baseline"].to_numpy()
@@ -200,7 +194,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                 log_ratio_table(
                     books[split, fold, "foreground"],
                     books[split, fold, "background"],
-                    epsilon=float(seg.codebook.epsilon),
+                    epsilon=float(settings["codebook"]["epsilon"]),
                 ).ravel(),
                 -np.inf,
             ]
@@ -221,9 +215,23 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             pooled = curve_from_scores(np.concatenate(tables), pos.ravel(), neg.ravel())
             summary = summarize(pooled, per_fold)
             metrics[split][subset] = {k: summary[k] for k in ("max_f1", "auc", "max_f1_std")}
+    return counts, metrics
 
-    out = Path(cfg.paths.segmentation_proposed)
-    with atomic_path(out, directory=True) as tmp:
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    """Stage ``segment_proposed`` (see the module docstring)."""
+    start = time.perf_counter()
+    settings = OmegaConf.to_container(cfg.segmentation, resolve=True)
+    store = ImageStore(cfg.paths.segmentation_set)
+    assignments = frame_assignments(store.index, cfg)
+    frames = _all_frames(store, settings, int(cfg.seed))
+    frame_time = time.perf_counter() - start
+    books = _fit_codebooks(frames, assignments, settings, int(cfg.seed), store)
+    fit_time = time.perf_counter() - start - frame_time
+    counts, metrics = _score(frames, books, assignments, settings)
+
+    folds = int(settings["folds"])
+    with atomic_path(Path(cfg.paths.segmentation_proposed), directory=True) as tmp:
         for split in SPLITS:
             save_codebooks(
                 tmp / f"codebooks_{split}.npz",
@@ -243,8 +251,11 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             "frames": len(frames),
             "mayo_iou": float(ious.mean()),
             "mayo_iou_min": float(ious.min()),
-            f"{other}": float(np.mean([f[other] for f in frames])),
-            "patches": {role: int(len(patch_sample[role])) for role in ROLES},
+            other: float(np.mean([f[other] for f in frames])),
+            "patches": {
+                role: int(sum(len(f["patches"][role]["features"]) for f in frames))
+                for role in ROLES
+            },
             "time_s": {
                 "frames": frame_time,
                 "codebooks": fit_time,
@@ -252,9 +263,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             },
         }
     )
-    write_json(Path(cfg.paths.segmentation_reports) / "proposed.json", metrics)
+    report = Path(cfg.paths.segmentation_reports) / "proposed.json"
+    write_json(report, metrics)
     log.info("proposed: %s", {s: metrics[s]["all"] for s in SPLITS})
-    return {
-        "metrics": metrics,
-        "artifacts": [Path(cfg.paths.segmentation_reports) / "proposed.json"],
-    }
+    return {"metrics": metrics, "artifacts": [report]}

@@ -64,3 +64,18 @@ def test_iou():
     b[:, 2:7] = True
     assert mask_iou(a, b) == pytest.approx(30 / 70)
     assert mask_iou(a, a) == 1.0
+
+
+def test_mayo_masks_of_the_real_originals_match_the_authors(raw_root):
+    folder = raw_root / "instrument_segmentation_dataset" / "image_original"
+    ious = {"otsu": [], "triangle": []}
+    for original in range(1, 61):
+        depth = cv2.imread(str(folder / f"depth_{original}.jpg"), cv2.IMREAD_GRAYSCALE)
+        authors = cv2.imread(str(folder / f"mask_{original}.jpg"), cv2.IMREAD_GRAYSCALE) > 127
+        for threshold, values in ious.items():
+            mask = mayo_mask(depth, threshold=threshold, min_area_fraction=0.05)
+            values.append(mask_iou(mask, authors))
+    # Otsu on the 8-bit depth JPEGs splits the tray of some frames; the triangle threshold
+    # reproduces the authors' masks (their Otsu ran on the raw sensor depth).
+    assert 0.83 < np.mean(ious["otsu"]) < 0.88 and min(ious["otsu"]) > 0.6
+    assert np.mean(ious["triangle"]) > 0.96 and min(ious["triangle"]) > 0.95

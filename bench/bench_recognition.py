@@ -7,8 +7,11 @@ the same images. Measured on one core (OpenCV and BLAS pinned to one thread), pe
   and training MOG2 on it): on the robot this is done once, before the instrument is placed,
   so it is reported apart, not in the chain;
 * the chain: MOG2 foreground of the frame, contour, upright ROI, ROI-HOG, one RBF-SVM
-  prediction (one-vs-rest, standardised), with the model fitted on the cached ROI-HOG features
-  of every other original (``data/recognition``: run ``recognize_features`` first).
+  prediction (one-vs-rest, standardised; :class:`RbfOvrPredictor`, the fitted pipeline as
+  arrays, since scikit-learn's per-call overhead dominates a single prediction), with the
+  model fitted on the cached ROI-HOG features of every other original (``data/recognition``:
+  run ``recognize_features`` first);
+* each step of the chain alone, and the scikit-learn pipeline's own ``predict`` for comparison.
 
 Figures are the median of REPEATS passes over IMAGES images of the configured recognition store.
 """
@@ -31,7 +34,7 @@ from omegaconf import OmegaConf  # noqa: E402
 from rsn.imagestore import ImageStore  # noqa: E402
 from rsn.recognition.background import fit_background, foreground_mask  # noqa: E402
 from rsn.recognition.cache import input_store, read_features, read_index  # noqa: E402
-from rsn.recognition.classifiers import make_classifier  # noqa: E402
+from rsn.recognition.classifiers import RbfOvrPredictor, make_classifier  # noqa: E402
 from rsn.recognition.extract import whole_image_hog  # noqa: E402
 from rsn.recognition.features import hog_descriptor  # noqa: E402
 from rsn.recognition.roi import extract_roi  # noqa: E402
@@ -72,6 +75,7 @@ def main() -> None:
     train = ~index["group"].isin(held_out).to_numpy() & np.isfinite(features).all(axis=1)
     model = make_classifier("rbf_svm", random_state=0)
     model.fit(features[train].astype(np.float64), index["cls"].to_numpy()[train])
+    predictor = RbfOvrPredictor(model)
 
     images = [np.ascontiguousarray(store.get(int(i), "image")) for i in rows]
     ring = {"ring_px": background["ring_px"], "inset_px": background["inset_px"]}
@@ -87,7 +91,7 @@ def main() -> None:
         mask = foreground_mask(subtractor, image, smooth_px=background["smooth_px"])
         found = extract_roi(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), mask, **roi)
         vector = hog_descriptor(found.image, size_wh=roi_hog["size_wh"], **hog_options)
-        return model.predict(vector[None])[0]
+        return predictor.predict_one(vector)
 
     pairs = list(zip(models, images, strict=True))
     predicted = np.array([chain(pair) for pair in pairs])
@@ -96,13 +100,35 @@ def main() -> None:
     build_ms = _median_ms(build, images)
     chain_ms = _median_ms(chain, pairs)
     hog_ms = _median_ms(lambda image: whole_image_hog(image, rec), images)
+    # The chain's steps, each on the previous step's outputs.
+    masks = [foreground_mask(m, image, smooth_px=background["smooth_px"]) for m, image in pairs]
+    grays = [cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) for image in images]
+    rois = [extract_roi(g, mask, **roi) for g, mask in zip(grays, masks, strict=True)]
+    vectors = [hog_descriptor(r.image, size_wh=roi_hog["size_wh"], **hog_options) for r in rois]
+    steps = {
+        "MOG2 foreground + morphology": _median_ms(
+            lambda p: foreground_mask(*p, smooth_px=background["smooth_px"]), pairs
+        ),
+        "contour, major axis, upright crop": _median_ms(
+            lambda p: extract_roi(*p, **roi), list(zip(grays, masks, strict=True))
+        ),
+        "ROI-HOG": _median_ms(
+            lambda r: hog_descriptor(r.image, size_wh=roi_hog["size_wh"], **hog_options), rois
+        ),
+        "RBF SVM predict (RbfOvrPredictor)": _median_ms(predictor.predict_one, vectors),
+        "RBF SVM predict (sklearn pipeline)": _median_ms(lambda v: model.predict(v[None]), vectors),
+    }
+    agree = np.mean([predictor.predict_one(v) == model.predict(v[None])[0] for v in vectors])
     print(f"recognition store: {input_store(cfg)}; {len(rows)} images, one core")
     print(f"  RBF SVM: {int(train.sum())} training images, {len(held_out)} groups held out")
     print(f"  background model of the empty pad (once per pad, apart): {build_ms:6.2f} ms")
     print(f"  foreground -> ROI -> ROI-HOG -> RBF SVM:                  {chain_ms:6.2f} ms/image")
     print(f"  baseline, whole-image HOG alone:                          {hog_ms:6.2f} ms/image")
     print(f"  chain / HOG alone: {chain_ms / hog_ms:.2f}x (goal: chain <= 5 ms)")
+    for step, ms in steps.items():
+        print(f"    {step:<36} {ms:6.2f} ms ({ms / hog_ms:.2f}x HOG)")
     print(f"  chain accuracy on these held-out images: {accuracy:.3f}")
+    print(f"  RbfOvrPredictor agrees with the pipeline on {agree:.0%} of them")
 
 
 if __name__ == "__main__":

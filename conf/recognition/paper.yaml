@@ -31,7 +31,10 @@ roi:
   edge_band_px: 18
   margin_px: 2
 # "image I_t was resized to dimension 72x56, and then 8x8 cell size, 2x2 cells per block and
-# 9 orientation bins". 72x56 is width x height (the images are landscape). Before resizing every
+# 9 orientation bins". 72x56 is width x height (the images are landscape). Search split (RBF SVM
+# validation accuracy): 48x40 0.723, 72x56 0.750, 96x72 0.802. 96x72 won but is NOT adopted:
+# it nearly doubles the HOG length (3,168) and HOG dominates the evaluation's cost, which would
+# break the stage's 5-minute budget; HOG is the baseline, and the paper's size is kept. Before resizing every
 # image is cropped (or padded) about its centre to one canvas (height, width) so the feature
 # never sees a class's own image size: 216x280 lies 13x17 px inside the smallest image
 # (229x297), so a border up to 6 px wide can change without changing the canvas at all.
@@ -41,12 +44,16 @@ hog:
   cell_px: 8
   block_cells: 2
   bins: 9
-# "the first 3 orders of Fourier coefficients" (pyefd, normalised for rotation and scale).
+# "the first 3 orders of Fourier coefficients" (pyefd, in R's upright frame, see features.py).
+# Search split: order 1 0.864, 2 0.903, 3 0.941, 4 0.936, 6 0.913, 8 0.916, 10 0.914: 3 chosen
+# (the paper's value).
 efd:
   order: 3
 # "the ROI image R was resized to 24x48" (width x height: R is upright), HOG as above.
+# Search split: 16x32 0.919, 24x48 0.947 (the paper's), 32x48 0.938, 32x64 0.950, 40x64 0.992,
+# 40x80 0.981, 48x96 0.983: 40x64 chosen (1,008-d).
 roi_hog:
-  size_wh: [24, 48]
+  size_wh: [40, 64]
   cell_px: 8
   block_cells: 2
   bins: 9

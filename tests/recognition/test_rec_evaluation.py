@@ -119,3 +119,17 @@ def test_search_split_stays_inside_the_training_folds():
     assert len(validation) == pytest.approx(0.25 * (len(fit) + len(validation)), rel=0.35)
     with pytest.raises(ValueError, match="outer_fold=5"):
         search_split(labels, groups, folds=5, outer_fold=5, validation_fraction=0.25, seed=3)
+
+
+def test_the_array_rbf_predictor_agrees_with_the_pipeline():
+    from rsn.recognition.classifiers import RbfOvrPredictor
+
+    features, labels, _ = _dataset(classes=4, seed=2)
+    noisy = features + np.random.default_rng(3).normal(0, 1.5, features.shape)
+    model = make_classifier("rbf_svm", random_state=0).fit(noisy[::2], labels[::2])
+    fast = RbfOvrPredictor(model)
+    expected = model.predict(noisy[1::2])
+    assert 0.3 < np.mean(expected == labels[1::2]) < 1.0  # a boundary to get right
+    assert [fast.predict_one(x) for x in noisy[1::2]] == expected.tolist()
+    with pytest.raises(ValueError, match="rbf_svm"):
+        RbfOvrPredictor(make_classifier("linear_svm", random_state=0).fit(noisy, labels))

@@ -35,7 +35,7 @@ def test_stages_end_to_end(cfg):
     reports = stage_features.Path(cfg.paths.recognition_reports)
     described = json.loads((reports / "features.json").read_text())
     assert described["images"] == 80 and described["not_found"] == 0
-    assert described["feature_dims"] == {"hog": 1728, "efd": 12, "roi_hog": 360}
+    assert described["feature_dims"] == {"hog": 1728, "efd": 12, "roi_hog": 1008}
     assert (reports / "figures" / "figure10.png").stat().st_size > 10_000
     assert features["metrics"]["recognition_features"]["images"] == 80
 
@@ -63,7 +63,7 @@ def test_stages_end_to_end(cfg):
     search = json.loads((reports / "search.json").read_text())
     assert set(search["validation_accuracy"]) == {"hog", "efd", "roi_hog"}
     assert search["split"]["fit_images"] + search["split"]["validation_images"] < 80
-    assert search["trial"]["roi_hog.size_wh"] == [24, 48]
+    assert search["trial"]["roi_hog.size_wh"] == list(cfg.recognition.roi_hog.size_wh)
 
 
 def test_a_missing_store_is_a_clear_error(cfg, tmp_path):

@@ -10,6 +10,7 @@ the pipeline's first step, so it is fitted on the training folds only.
 
 from __future__ import annotations
 
+import numpy as np
 from sklearn.base import ClassifierMixin
 from sklearn.ensemble import AdaBoostClassifier, RandomForestClassifier
 from sklearn.multiclass import OneVsRestClassifier
@@ -53,3 +54,41 @@ def make_classifier(name: str, *, random_state: int) -> Pipeline:
     return Pipeline(
         [("standardise", StandardScaler()), ("classify", _estimator(name, random_state))]
     )
+
+
+class RbfOvrPredictor:
+    """A fitted ``rbf_svm`` pipeline reduced to arrays, for predicting one image at a time.
+
+    scikit-learn's per-call overhead (input validation in the pipeline, one libsvm call per
+    one-vs-rest machine) costs milliseconds for a single sample; the same decision functions
+    in NumPy, with every machine's support vectors in one matrix, cost a fraction of that.
+    Predictions equal the pipeline's (up to floating-point ties).
+
+    Parameters
+    ----------
+    pipeline : sklearn.pipeline.Pipeline
+        ``make_classifier("rbf_svm", ...)``, fitted.
+    """
+
+    def __init__(self, pipeline: Pipeline) -> None:
+        scaler, ovr = pipeline.named_steps["standardise"], pipeline.named_steps["classify"]
+        machines = ovr.estimators_
+        if not all(isinstance(m, SVC) and m.kernel == "rbf" for m in machines):
+            raise ValueError("RbfOvrPredictor needs a fitted make_classifier('rbf_svm') pipeline")
+        self._mean = scaler.mean_
+        self._scale = scaler.scale_
+        self._vectors = np.concatenate([m.support_vectors_ for m in machines])
+        self._squared = np.einsum("ij,ij->i", self._vectors, self._vectors)
+        self._coefficients = np.concatenate([m.dual_coef_.ravel() for m in machines])
+        self._owner = np.repeat(np.arange(len(machines)), [len(m.support_) for m in machines])
+        self._gamma = np.repeat([m._gamma for m in machines], [len(m.support_) for m in machines])
+        self._intercepts = np.array([m.intercept_[0] for m in machines])
+        self.classes_ = ovr.classes_
+
+    def predict_one(self, features: np.ndarray) -> int:
+        """The class of one ``(D,)`` feature vector."""
+        z = (features - self._mean) / self._scale
+        distances = self._squared - 2.0 * (self._vectors @ z) + z @ z
+        weighted = self._coefficients * np.exp(-self._gamma * distances)
+        scores = np.bincount(self._owner, weighted, minlength=len(self._intercepts))
+        return int(self.classes_[np.argmax(scores + self._intercepts)])

@@ -14,11 +14,13 @@ segmentation:
     per_class: 30
   baselines:
     frames_per_original: 1
+    scale: 0.35
     examples: 2
     grabcut:
+      iterations: 2
       seed_radii: [16, 40]
     snake:
-      checkpoints: [20, 60]
+      checkpoints: [15, 40]
 grasp:
   trials_per_instrument: 2
   validation:

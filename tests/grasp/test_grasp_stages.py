@@ -57,7 +57,7 @@ def test_calibrate_simulate_analyse(grasp_config):
 def test_analyse_replays_real_logs(grasp_config, tmp_path):
     logs = tmp_path / "robot_logs"
     logs.mkdir()
-    shutil.copy(SAMPLE, logs / "rg_scissors_03.csv")
+    shutil.copy(SAMPLE, logs / "rg_scalpel_06.csv")
     with open_dict(grasp_config):
         grasp_config.grasp.source = "logs"
         grasp_config.grasp.logs = str(logs)

@@ -25,6 +25,7 @@ A trial (paper, "Reactive Grasping Protocol" and experiment):
    degrees whatever the tilt), so a fixed gain would swing from rim to rim; halving on each
    overshoot closes in on the flush pose, while repeated turns the same way reach a steep
    face (the paper gives no controller gains).
+   RG grasps at its final contact (the paper's "final stable contact"), without a further press.
 5. ``grasp`` (magnet on), ``lift``, ``transfer`` to above the pad, ``release`` (magnet off):
    the instruments that end on the pad are the trial's outcome.
 

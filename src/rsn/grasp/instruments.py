@@ -3,16 +3,17 @@
 Each instrument is a compound of boxes in its own frame: ``x`` along the instrument (tip at
 ``+x``), ``y`` across it, ``z`` through its thickness, origin at the middle of its length. Sizes
 follow common catalogue instruments (the paper gives none); masses follow from the box volumes
-times the density of stainless steel, 7900 kg/m^3, and land near catalogue weights:
+times the density of stainless steel, 7900 kg/m^3, and land near catalogue weights
+(widths 9 mm scalpel, 22 mm retractor, 37 mm across the finger rings; 1.5-4 mm thick):
 
 ============== ===== ======= ========== =========================================
 type           count length   mass      modelled as
 ============== ===== ======= ========== =========================================
-retractor      2     210 mm  ~100 g     Army-Navy: flat bar, two wider blades
-scalpel        5     150 mm  ~15 g      #3 handle + #10 blade (the lightest)
-babcock        6     160 mm  ~36 g      rings, shanks, long slender jaws
-scissors       8     170 mm  ~65 g      Mayo: rings, shanks, two wide blades
-hemostat       10    140 mm  ~44 g      Kelly: rings, shanks, short jaws
+retractor      2     210 mm  104 g      Army-Navy: flat bar, two wider blades
+scalpel        5     150 mm  15 g       #3 handle + #10 blade (the lightest)
+babcock        6     160 mm  37 g       rings, shanks, long slender jaws
+scissors       8     170 mm  69 g       Mayo: rings, shanks, two wide blades
+hemostat       10    140 mm  41 g       Kelly: rings, shanks, short jaws
 ============== ===== ======= ========== =========================================
 
 Finger rings are solid plates (a ring's hole changes neither the contact with a 20 mm magnet

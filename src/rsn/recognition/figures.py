@@ -83,7 +83,7 @@ def figure14_bars(summary: Mapping[str, Any], classifiers: Sequence[str], path: 
     """Figure 14: accuracy per classifier (mean, error bar = std over folds) for each feature,
     then the average and the maximum over the classifiers."""
     accuracy, per_feature = summary["accuracy"], summary["per_feature"]
-    features = list(accuracy)
+    features = sorted(accuracy, key=lambda f: list(_FEATURE_LABELS).index(f))
     groups = [*classifiers, "average", "maximum"]
     width = 0.8 / len(features)
     figure, axis = plt.subplots(figsize=(10, 4))
@@ -92,7 +92,7 @@ def figure14_bars(summary: Mapping[str, Any], classifiers: Sequence[str], path: 
         means = [accuracy[feature][c]["mean"] for c in classifiers]
         stds = [accuracy[feature][c]["std"] for c in classifiers]
         means += [per_feature[feature]["average"], per_feature[feature]["maximum"]]
-        stds += [0.0, 0.0]
+        stds += [np.nan, np.nan]  # no spread over folds for a summary over classifiers
         axis.bar(
             x + (k - (len(features) - 1) / 2) * width,
             means,
@@ -104,7 +104,7 @@ def figure14_bars(summary: Mapping[str, Any], classifiers: Sequence[str], path: 
     axis.set_xticks(x, [g.replace("_", " ") for g in groups])
     axis.set_ylim(0, 1)
     axis.set_ylabel("accuracy (grouped 5-fold CV)")
-    axis.legend(loc="lower right")
+    axis.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
     axis.grid(axis="y", alpha=0.3)
     best = summary["best"]
     feature = _FEATURE_LABELS.get(best["feature"], best["feature"])

@@ -27,3 +27,7 @@ grasp:
     scenes: 6
 recognition:
   folds: 2
+  # The whole-image HOG's length drives the evaluation's cost (AdaBoost, SVMs): smoke checks
+  # the plumbing with a shorter one (720-d instead of 1,728-d).
+  hog:
+    size_wh: [48, 40]

@@ -1,3 +1,5 @@
+import os
+import stat
 from pathlib import Path
 
 import pytest
@@ -14,6 +16,18 @@ def test_atomic_file_appears_only_on_success(tmp_path: Path) -> None:
         raise RuntimeError("interrupted")
     assert '"b": 1' in target.read_text()
     assert sorted(p.name for p in target.parent.iterdir()) == ["a.json"]
+
+
+def test_outputs_get_the_umask_permissions_not_the_temp_files(tmp_path: Path) -> None:
+    old = os.umask(0o022)
+    try:
+        write_json(tmp_path / "a.json", {})
+        with atomic_path(tmp_path / "d", directory=True):
+            pass
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE((tmp_path / "a.json").stat().st_mode) == 0o644
+    assert stat.S_IMODE((tmp_path / "d").stat().st_mode) == 0o755
 
 
 def test_atomic_directory_replaces_whole_or_not_at_all(tmp_path: Path) -> None:

@@ -44,6 +44,8 @@ def atomic_path(path: str | os.PathLike, *, directory: bool = False) -> Iterator
         tmp = Path(name)
     try:
         yield tmp
+        # mkstemp/mkdtemp create private (0600/0700) paths; outputs get the usual permissions.
+        tmp.chmod((0o777 if directory else 0o666) & ~_umask())
         if directory and final.exists():
             shutil.rmtree(final)
         os.replace(tmp, final)
@@ -53,6 +55,12 @@ def atomic_path(path: str | os.PathLike, *, directory: bool = False) -> Iterator
         else:
             tmp.unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def write_json(path: str | os.PathLike, data: Any) -> None:

@@ -62,10 +62,11 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             for k, name in enumerate(classes)
         },
         "feature_dims": feature_sizes(params),
-        "describe_ms_per_image": 1e3 * elapsed / len(descriptions),
     }
     reports = Path(cfg.paths.recognition_reports)
+    # The file holds only what the config determines; the timing goes to the log and MLflow.
     write_json(reports / "features.json", metrics)
+    ms_per_image = 1e3 * elapsed / len(descriptions)
     examples = []
     for k, name in enumerate(classes):
         rows = store.index.index[store.index["cls"] == k]
@@ -75,10 +76,11 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     log.info(
         "%d images described (%.1f ms each); %d without foreground, %d with several blobs",
         len(descriptions),
-        metrics["describe_ms_per_image"],
+        ms_per_image,
         metrics["not_found"],
         metrics["several_blobs"],
     )
     numeric = {k: v for k, v in metrics.items() if k != "input"}
+    numeric["describe_ms_per_image"] = ms_per_image
     artifacts = [figure, reports / "features.json"]
     return {"metrics": {"recognition_features": numeric}, "artifacts": artifacts}

@@ -232,8 +232,8 @@ recognition:
     order: 3
   roi_hog:
     size_wh:
-    - 40
-    - 64
+    - 24
+    - 48
     cell_px: 8
     block_cells: 2
     bins: 9

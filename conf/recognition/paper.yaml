@@ -51,9 +51,11 @@ efd:
   order: 3
 # "the ROI image R was resized to 24x48" (width x height: R is upright), HOG as above.
 # Search split: 16x32 0.919, 24x48 0.947 (the paper's), 32x48 0.938, 32x64 0.950, 40x64 0.992,
-# 40x80 0.981, 48x96 0.983: 40x64 chosen (1,008-d).
+# 40x80 0.981, 48x96 0.983. 40x64 is NOT adopted: the search split is fold 0's training part,
+# which holds the test images of folds 1-4, so a value chosen there is tuned on test folds.
+# The paper's 24x48 stays (grouped CV: 0.975 RBF SVM, against 0.976 at 40x64).
 roi_hog:
-  size_wh: [40, 64]
+  size_wh: [24, 48]
   cell_px: 8
   block_cells: 2
   bins: 9

@@ -35,8 +35,8 @@ def test_stages_end_to_end(cfg):
     reports = stage_features.Path(cfg.paths.recognition_reports)
     described = json.loads((reports / "features.json").read_text())
     assert described["images"] == 80 and described["not_found"] == 0
-    # Smoke: HOG 48x40 -> 5x4 blocks; EFD 3 harmonics x 4; ROI-HOG 40x64 -> 4x7 blocks.
-    assert described["feature_dims"] == {"hog": 5 * 4 * 36, "efd": 12, "roi_hog": 4 * 7 * 36}
+    # Smoke: HOG 48x40 -> 5x4 blocks; EFD 3 harmonics x 4; ROI-HOG 24x48 -> 2x5 blocks.
+    assert described["feature_dims"] == {"hog": 5 * 4 * 36, "efd": 12, "roi_hog": 2 * 5 * 36}
     assert (reports / "figures" / "figure10.png").stat().st_size > 10_000
     assert features["metrics"]["recognition_features"]["images"] == 80
 

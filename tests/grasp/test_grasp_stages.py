@@ -34,6 +34,7 @@ def test_calibrate_simulate_analyse(grasp_config):
     )
     simulated = simulate.run(cfg)["metrics"]
     assert simulated["trials"] == 10 and simulated["simulated_s_per_wall_s"] > 0
+    assert "trials_wall_s" not in json.loads(Path(cfg.paths.grasp_simulation).read_text())
     traces = sorted(Path(cfg.paths.grasp_traces).glob("*.csv"))
     assert len(traces) == 10 and traces[0].name == "olg_babcock_00.csv"
     result = analyse.run(cfg)

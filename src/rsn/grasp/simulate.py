@@ -85,14 +85,15 @@ def run(cfg: DictConfig) -> dict:
         ),
         "standing_trials": int(trials["standing_true"].sum()),
         "simulated_s": simulated,
-        "trials_wall_s": wall,
-        "simulated_s_per_wall_s": simulated / wall,
         "n_jobs": int(grasp["n_jobs"]),
         "calibration": calibration.to_dict(),
         "sensor_gains": gains.tolist(),
     }
     write_json(cfg.paths.grasp_simulation, metrics)
+    # Wall-clock figures go to MLflow only: the metrics file must be the same for the same config.
+    timing = {"trials_wall_s": wall, "simulated_s_per_wall_s": simulated / wall}
     return {
-        "metrics": {k: v for k, v in metrics.items() if k not in ("calibration", "sensor_gains")},
+        "metrics": {k: v for k, v in metrics.items() if k not in ("calibration", "sensor_gains")}
+        | timing,
         "artifacts": [cfg.paths.grasp_simulation, cfg.paths.grasp_trials],
     }

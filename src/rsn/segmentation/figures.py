@@ -66,7 +66,9 @@ def figure5(foreground: Codebook, background: Codebook, path: Path) -> Path:
                 spine.set_color(edge)
                 spine.set_linewidth(3)
             patch_axis.set_title(f"w={book.weights[k]:.2f}", fontsize=8)
-            hist_axis.imshow(np.log1p(1e4 * book.histograms[k]), cmap="magma", origin="lower")
+            # Each histogram scaled to its own peak, on a log scale: a few bins hold most pixels.
+            histogram = book.histograms[k] / max(float(book.histograms[k].max()), 1e-12)
+            hist_axis.imshow(np.log1p(1e3 * histogram), cmap="magma", origin="lower")
             hist_axis.axis("off")
         axes[2 * row, 0].set_ylabel(name, fontsize=8)
     figure.suptitle(

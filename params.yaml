@@ -415,7 +415,6 @@ report:
   - recognize_features
   - recognize_evaluate
   - recognize_search
-  - report
 tracking:
   enabled: true
   uri: sqlite:///mlflow.db

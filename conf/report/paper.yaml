@@ -93,4 +93,4 @@ figures:
 # Stages whose provenance (DVC hash, MLflow run, wall time) the report lists.
 stages: [download, augment_segmentation, augment_recognition, segment_proposed, segment_grabcut,
   segment_snake, segment_report, grasp_calibrate_sigma, grasp_simulate, grasp_analyse,
-  grasp_pose_figure, recognize_features, recognize_evaluate, recognize_search, report]
+  grasp_pose_figure, recognize_features, recognize_evaluate, recognize_search]

@@ -28,6 +28,7 @@ def _rotations_of(raw: Path, original: int, angles: list[float], compare: bool):
     closeness = []
     if compare:
         for angle, sample in zip(angles, rotated, strict=True):
+            # The authors published only the 8 multiples of 45 degrees.
             if angle % 45 == 0 and 0 <= angle < 360:
                 closeness.append(
                     {"original": original, "angle": angle}

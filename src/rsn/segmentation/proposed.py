@@ -14,7 +14,6 @@ stage's metrics in ``paths.segmentation_reports/proposed.json``.
 
 from __future__ import annotations
 
-import hashlib
 import logging
 import time
 from pathlib import Path
@@ -26,6 +25,7 @@ from joblib import Parallel, delayed
 from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
 
+from rsn.dataset import sha256_of
 from rsn.imagestore import ImageStore
 from rsn.io import atomic_path, write_json
 from rsn.seeding import int_seed, rng
@@ -113,14 +113,13 @@ def _fit(
 def codebook_stamp(cfg: DictConfig, store: ImageStore, split: str) -> str:
     """Fingerprint of everything a split's codebooks depend on (config, seed, data)."""
     seg = OmegaConf.to_container(cfg.segmentation, resolve=True)
-    index_digest = hashlib.sha256((store.path / "index.csv").read_bytes()).hexdigest()
     return fingerprint(
         {
             "seed": int(cfg.seed),
             "split": split,
             "folds": seg["folds"],
             **{key: seg[key] for key in ("mayo", "patches", "codebook")},
-            "data": index_digest,
+            "data": sha256_of(store.path / "index.csv"),
         }
     )
 

@@ -49,12 +49,12 @@ SUBSETS = ("all", "baseline")
 def _frame_pass(store_path: str, samples: list[int], settings: dict, seed: int) -> list[dict]:
     store = ImageStore(store_path)
     size, per_class = settings["patches"]["size"], settings["patches"]["per_class"]
+    mayo_kw = {"min_area_fraction": settings["mayo"]["min_area_fraction"]}
+    other = "triangle" if settings["mayo"]["threshold"] == "otsu" else "otsu"
     results = []
     for sample in samples:
         frame = load_frame(store, sample)
-        mayo_kw = {"min_area_fraction": settings["mayo"]["min_area_fraction"]}
         ours = mayo_mask(frame.depth, threshold=settings["mayo"]["threshold"], **mayo_kw)
-        other = "triangle" if settings["mayo"]["threshold"] == "otsu" else "otsu"
         inside = (ours > 0) & (frame.valid > 0)
         hs = hue_saturation_index(frame.color)
         draws = rng(seed, "patches", sample)

@@ -76,7 +76,7 @@ def run(cfg: DictConfig) -> dict:
     figures = Path(cfg.paths.grasp_figures)
     per_instrument = pd.DataFrame(
         [
-            {"instrument": instrument, "protocol": protocol, **{k: v for k, v in values.items()}}
+            {"instrument": instrument, "protocol": protocol, **values}
             for protocol, block in rates.items()
             for instrument, values in block["per_instrument"].items()
         ]

@@ -20,7 +20,6 @@ from rsn.recognition.evaluation import (
     missing_test_classes,
     summarize,
 )
-from rsn.recognition.extract import FEATURES
 from rsn.recognition.figures import confusion_figure, figure14_bars
 
 log = logging.getLogger(__name__)
@@ -44,7 +43,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     groups = index["group"].to_numpy()
     splits = grouped_folds(labels, groups, folds=rec.folds, seed=cfg.seed)
     scores = cross_validate(
-        {name: features[name] for name in FEATURES},
+        features,
         labels,
         splits,
         classifiers=list(rec.classifiers),

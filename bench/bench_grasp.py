@@ -16,7 +16,6 @@ depends on it).
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import time
 from pathlib import Path
@@ -28,7 +27,7 @@ from omegaconf import OmegaConf
 from rsn.grasp.protocol import TrialSpec, calibrate, run_trial, sensor_gains
 from rsn.grasp.rig import RigParams, new_world
 from rsn.grasp.scene import build_world, make_layout
-from rsn.grasp.simulate import trial_specs
+from rsn.grasp.simulate import read_sigma_ref, trial_specs
 from rsn.seeding import rng
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,7 +60,7 @@ def main() -> None:
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
     seed = int(cfg.seed)
     sigma_path = ROOT / cfg.paths.grasp_sigma
-    sigma_ref = json.loads(sigma_path.read_text())["sigma_ref"] if sigma_path.is_file() else 0.009
+    sigma_ref = read_sigma_ref(sigma_path) if sigma_path.is_file() else 0.009
     params = RigParams.from_config(grasp["rig"])
     gains = sensor_gains(seed, params.sensor_gain_spread)
     calibration = calibrate(params, gains, seed, **grasp["calibration"])

@@ -41,8 +41,8 @@ def figure10_panel(
     figure, axes = plt.subplots(
         len(examples), len(titles), figsize=(2.6 * len(titles), 2.2 * len(examples)), squeeze=False
     )
+    ring = {"ring_px": background["ring_px"], "inset_px": background["inset_px"]}
     for row, (name, image) in enumerate(examples):
-        ring = {"ring_px": background["ring_px"], "inset_px": background["inset_px"]}
         frame, _ = empty_pad_frame(image, **ring)
         model = fit_background(image, **ring, var_threshold=background["var_threshold"])
         mask = foreground_mask(model, image, smooth_px=background["smooth_px"])

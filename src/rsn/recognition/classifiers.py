@@ -80,8 +80,9 @@ class RbfOvrPredictor:
         self._vectors = np.concatenate([m.support_vectors_ for m in machines])
         self._squared = np.einsum("ij,ij->i", self._vectors, self._vectors)
         self._coefficients = np.concatenate([m.dual_coef_.ravel() for m in machines])
-        self._owner = np.repeat(np.arange(len(machines)), [len(m.support_) for m in machines])
-        self._gamma = np.repeat([m._gamma for m in machines], [len(m.support_) for m in machines])
+        per_machine = [len(m.support_) for m in machines]
+        self._owner = np.repeat(np.arange(len(machines)), per_machine)
+        self._gamma = np.repeat([m._gamma for m in machines], per_machine)
         self._intercepts = np.array([m.intercept_[0] for m in machines])
         self.classes_ = ovr.classes_
 

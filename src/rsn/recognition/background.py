@@ -24,6 +24,8 @@ import numpy as np
 _VAR_MIN, _VAR_MAX = 4.0, 75.0
 # Ring pixels farther than this many robust standard deviations from the first fit are outliers.
 _OUTLIER_SIGMAS = 3.0
+# Median absolute deviation to standard deviation, for Gaussian noise.
+_MAD_TO_SIGMA = 1.4826
 
 
 def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[np.ndarray, float]:
@@ -46,9 +48,9 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[
     variance : float
         Mean per-channel robust variance of the inliers about the field (grey levels squared).
     """
-    height, width = image.shape[:2]
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    height, width = image.shape[:2]
     outer = inset_px + ring_px
     if ring_px < 1 or inset_px < 0 or 2 * outer >= min(height, width):
         raise ValueError(
@@ -62,7 +64,7 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[
     colours = image[ys, xs].astype(np.float64)
     coefficients, residual = _fit(design, colours)
     distance = np.linalg.norm(residual, axis=1)
-    spread = 1.4826 * np.median(distance) + 1e-6
+    spread = _MAD_TO_SIGMA * np.median(distance) + 1e-6
     inliers = distance <= _OUTLIER_SIGMAS * spread
     coefficients, residual = _fit(design[inliers], colours[inliers])
     u = _unit(np.arange(width), width)[None, :, None]
@@ -72,7 +74,7 @@ def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[
     frame = np.clip(np.rint(field), 0, 255).astype(np.uint8)
     # A robust spread (median absolute residual): the ring's few odd pixels (a corner of fill
     # left by a rotation, a speck) must not move the threshold, or cropping the border would.
-    sigma = 1.4826 * np.median(np.abs(residual), axis=0)
+    sigma = _MAD_TO_SIGMA * np.median(np.abs(residual), axis=0)
     return frame, float(np.mean(sigma**2))
 
 

@@ -161,7 +161,6 @@ def make_layout(target_type: str, rng: np.random.Generator, *, standing_fraction
         is_target = pile == target_slot
         if is_target:
             names = [*names, target_type]  # the front-most member, placed last, on top
-        if is_target:
             kind = "standing" if standing else "flat"
         else:
             kind = "standing" if row == 0 and rng.random() < 0.5 else "flat"

@@ -59,6 +59,8 @@ class Layout:
         Pile id of the target (piles are numbered from 0).
     standing : bool
         Whether the target pile is a standing group.
+    pile_kind : dict of int to str
+        ``"flat"`` or ``"standing"`` for every pile id.
     """
 
     placements: list[Placement]
@@ -135,7 +137,7 @@ def make_layout(target_type: str, rng: np.random.Generator, *, standing_fraction
     target_type : str
         One of :data:`rsn.grasp.instruments.TYPES`.
     rng : numpy.random.Generator
-        The trial's stream (``rng(seed, "scene", trial)``).
+        The scene's stream (a trial's is ``rng(seed, "grasp", "scene", type, index)``).
     standing_fraction : float, keyword-only
         Probability that the target pile is a standing group.
     """

@@ -72,19 +72,17 @@ def trial_features(
     if roi_wanted:
         store, contours = read_rois(cache)
         position = {int(s): k for k, s in enumerate(store.index["sample"])}
+        sizes = feature_sizes(params)
+        not_found = {name: np.full(sizes[name], np.nan) for name in roi_wanted}
         columns: dict[str, list[np.ndarray]] = {name: [] for name in roi_wanted}
         for sample in index["sample"].to_numpy()[rows]:
             k = position.get(int(sample))
-            if k is None:
-                for name in roi_wanted:
-                    columns[name].append(None)
-                continue
-            values = roi_features(store.get(k, "roi"), contours[k], params)
+            values = (
+                not_found if k is None else roi_features(store.get(k, "roi"), contours[k], params)
+            )
             for name in roi_wanted:
                 columns[name].append(values[name])
-        sizes = feature_sizes(params)
-        for name, values in columns.items():
-            out[name] = np.stack([np.full(sizes[name], np.nan) if v is None else v for v in values])
+        out.update({name: np.stack(values) for name, values in columns.items()})
     return out
 
 

@@ -20,7 +20,7 @@ millimetres and settled by the simulation; what settles is the truth.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pybullet as pb
@@ -59,15 +59,12 @@ class Layout:
         Pile id of the target (piles are numbered from 0).
     standing : bool
         Whether the target pile is a standing group.
-    pile_kind : dict of int to str
-        ``"flat"`` or ``"standing"`` for every pile id.
     """
 
     placements: list[Placement]
     target: int
     target_pile: int
     standing: bool
-    pile_kind: dict[int, str] = field(default_factory=dict)
 
 
 def _quat(roll: float, pitch: float, yaw: float) -> tuple[float, float, float, float]:
@@ -154,7 +151,6 @@ def make_layout(target_type: str, rng: np.random.Generator, *, standing_fraction
     sizes = rng.multinomial(len(pool) - companions - 5, np.full(5, 0.2)) + 1
     sizes = np.insert(sizes, target_slot, companions)
     placements: list[Placement] = []
-    pile_kind = {}
     target_index = -1
     start = 0
     for pile, ((x, row), size) in enumerate(zip(slots, sizes, strict=True)):
@@ -166,7 +162,6 @@ def make_layout(target_type: str, rng: np.random.Generator, *, standing_fraction
             kind = "standing" if standing else "flat"
         else:
             kind = "standing" if row == 0 and rng.random() < 0.5 else "flat"
-        pile_kind[pile] = kind
         if kind == "standing":
             members = _standing_group(names, x, pile, rng)
         else:
@@ -174,7 +169,7 @@ def make_layout(target_type: str, rng: np.random.Generator, *, standing_fraction
         if is_target:
             target_index = len(placements) + len(members) - 1
         placements.extend(members)
-    return Layout(placements, target_index, int(target_slot), standing, pile_kind)
+    return Layout(placements, target_index, int(target_slot), standing)
 
 
 def build_world(client: int, layout: Layout) -> tuple[list[int], dict[str, int]]:

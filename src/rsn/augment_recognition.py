@@ -647,7 +647,9 @@ def _regenerated_samples(
                 )
                 image = apply_pca_lighting(image, lighting, alpha, rescale=bool(cfg.pca_rescale))
                 row |= _lighting_row(unlit[base], image)
-            theirs_variant = published_variant.get((variant.angle % 360, *base[1:], variant.pca))
+            theirs_variant = published_variant.get(
+                (variant.angle % 360, variant.mirror, variant.pca)
+            )
             if theirs_variant is not None:
                 theirs = read_image(
                     published_path(raw, cls, original * PUBLISHED_VARIANTS + theirs_variant),

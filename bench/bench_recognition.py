@@ -36,7 +36,7 @@ from rsn.recognition.background import fit_background, foreground_mask  # noqa: 
 from rsn.recognition.cache import input_store, read_features, read_index  # noqa: E402
 from rsn.recognition.classifiers import RbfOvrPredictor, make_classifier  # noqa: E402
 from rsn.recognition.extract import whole_image_hog  # noqa: E402
-from rsn.recognition.features import hog_descriptor  # noqa: E402
+from rsn.recognition.features import hog_descriptor, to_gray  # noqa: E402
 from rsn.recognition.roi import extract_roi  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -89,7 +89,7 @@ def main() -> None:
     def chain(pair):
         subtractor, image = pair
         mask = foreground_mask(subtractor, image, smooth_px=background["smooth_px"])
-        found = extract_roi(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), mask, **roi)
+        found = extract_roi(to_gray(image), mask, **roi)
         vector = hog_descriptor(found.image, size_wh=roi_hog["size_wh"], **hog_options)
         return predictor.predict_one(vector)
 
@@ -102,7 +102,7 @@ def main() -> None:
     hog_ms = _median_ms(lambda image: whole_image_hog(image, rec), images)
     # The chain's steps, each on the previous step's outputs.
     masks = [foreground_mask(m, image, smooth_px=background["smooth_px"]) for m, image in pairs]
-    grays = [cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) for image in images]
+    grays = [to_gray(image) for image in images]
     rois = [extract_roi(g, mask, **roi) for g, mask in zip(grays, masks, strict=True)]
     vectors = [hog_descriptor(r.image, size_wh=roi_hog["size_wh"], **hog_options) for r in rois]
     steps = {

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from omegaconf import OmegaConf
 
 from rsn.augment_recognition import (
     CLASSES,
@@ -25,7 +26,8 @@ from rsn.augment_recognition import (
 from rsn.augment_segmentation import read_image
 from rsn.pca_lighting import apply_pca_lighting, fit_pca_lighting
 
-RAW = Path(os.environ.get("RSN_RAW", Path(__file__).resolve().parents[1] / "data/raw"))
+ROOT = Path(__file__).resolve().parents[1]
+RAW = Path(os.environ.get("RSN_RAW", ROOT / "data/raw"))
 REPEATS = 5
 
 
@@ -63,11 +65,11 @@ def main() -> None:
         cls: class_background([originals[cls, o] for o in range(20)]) for cls in range(CLASSES)
     }
 
+    # The stage's own thresholds, so the bench times the search the pipeline runs.
+    options = OmegaConf.load(ROOT / "params.yaml").augment.recognition.duplicates
+
     def duplicates() -> None:
-        find_duplicates(
-            originals, foreground_threshold=30, iou=0.85, max_shift=12, cross_class=0.95,
-            backgrounds=backgrounds,
-        )  # fmt: skip
+        find_duplicates(originals, backgrounds=backgrounds, **OmegaConf.to_container(options))
 
     baseline = _best_of(decode)
     ours = _best_of(regenerate)

@@ -101,6 +101,25 @@ def curve_from_scores(scores: np.ndarray, positives: np.ndarray, negatives: np.n
     )
 
 
+def fold_curves(
+    scores: np.ndarray, positives: np.ndarray, negatives: np.ndarray
+) -> tuple[PRCurve, list[PRCurve]]:
+    """The pooled curve over all folds and each fold's own, from per-fold bin tables.
+
+    Parameters
+    ----------
+    scores, positives, negatives : (F, b)
+        Row f: fold f's :func:`curve_from_scores` inputs.
+    """
+    per_fold = [
+        curve_from_scores(fold_scores, fold_positives, fold_negatives)
+        for fold_scores, fold_positives, fold_negatives in zip(
+            scores, positives, negatives, strict=True
+        )
+    ]
+    return curve_from_scores(scores.ravel(), positives.ravel(), negatives.ravel()), per_fold
+
+
 def pr_auc(curve: PRCurve) -> float:
     """Area under `curve` (see the module docstring for the end points)."""
     order = np.argsort(curve.recall, kind="stable")

@@ -31,7 +31,7 @@ from rsn.io import atomic_path, write_json
 from rsn.seeding import int_seed, rng
 from rsn.segmentation.backprojection import hue_saturation_index, log_ratio_table
 from rsn.segmentation.codebook import HS_BINS, Codebook, fingerprint, fit_codebook, save_codebooks
-from rsn.segmentation.evaluation import curve_from_scores, summarize
+from rsn.segmentation.evaluation import fold_curves, summarize
 from rsn.segmentation.folds import SPLITS, frame_assignments
 from rsn.segmentation.frames import load_frame
 from rsn.segmentation.mayo import mask_iou, mayo_mask
@@ -188,18 +188,20 @@ def _score(
     metrics: dict[str, Any] = {}
     for split in SPLITS:
         fold_of = assignments[f"fold_{split}"].to_numpy()
-        tables = [
-            np.r_[
-                log_ratio_table(
-                    books[split, fold, "foreground"],
-                    books[split, fold, "background"],
-                    epsilon=float(settings["codebook"]["epsilon"]),
-                ).ravel(),
-                -np.inf,
+        scores = np.stack(
+            [
+                np.r_[
+                    log_ratio_table(
+                        books[split, fold, "foreground"],
+                        books[split, fold, "background"],
+                        epsilon=float(settings["codebook"]["epsilon"]),
+                    ).ravel(),
+                    -np.inf,
+                ]
+                for fold in range(folds)
             ]
-            for fold in range(folds)
-        ]
-        counts[f"{split}/scores"] = np.stack(tables)
+        )
+        counts[f"{split}/scores"] = scores
         metrics[split] = {}
         for subset in SUBSETS:
             chosen = [
@@ -210,8 +212,7 @@ def _score(
             neg = np.stack([negatives[rows].sum(0) for rows in chosen])
             counts[f"{split}/{subset}/positives"] = pos
             counts[f"{split}/{subset}/negatives"] = neg
-            per_fold = [curve_from_scores(tables[f], pos[f], neg[f]) for f in range(folds)]
-            pooled = curve_from_scores(np.concatenate(tables), pos.ravel(), neg.ravel())
+            pooled, per_fold = fold_curves(scores, pos, neg)
             summary = summarize(pooled, per_fold)
             metrics[split][subset] = {k: summary[k] for k in ("max_f1", "auc", "max_f1_std")}
     return counts, metrics

@@ -29,7 +29,7 @@ from rsn.segmentation.codebook import load_codebooks
 from rsn.segmentation.evaluation import (
     PRCurve,
     curve_from_counts,
-    curve_from_scores,
+    fold_curves,
     summarize,
     thinned,
 )
@@ -46,13 +46,11 @@ METHOD_TITLES = {"grabcut": "grabCut", "snake": "snake"}
 def _proposed_curves(
     counts: np.lib.npyio.NpzFile, split: str, subset: str
 ) -> tuple[PRCurve, list[PRCurve]]:
-    scores = counts[f"{split}/scores"]
-    positives = counts[f"{split}/{subset}/positives"]
-    negatives = counts[f"{split}/{subset}/negatives"]
-    per_fold = [
-        curve_from_scores(scores[f], positives[f], negatives[f]) for f in range(len(scores))
-    ]
-    return curve_from_scores(scores.ravel(), positives.ravel(), negatives.ravel()), per_fold
+    return fold_curves(
+        counts[f"{split}/scores"],
+        counts[f"{split}/{subset}/positives"],
+        counts[f"{split}/{subset}/negatives"],
+    )
 
 
 def _baseline_curve(table: pd.DataFrame) -> PRCurve:

@@ -323,16 +323,24 @@ def _mad(ours: np.ndarray, theirs: np.ndarray) -> float:
     return float(np.abs(ours.astype(np.float64) - theirs).mean())
 
 
+def _subsampled_gain_offset(
+    before: np.ndarray, after: np.ndarray
+) -> tuple[float, np.ndarray] | None:
+    """:func:`fit_gain_offset` on every other row and column; None when too clipped to fit."""
+    try:
+        # The fit needs no more pixels than that, and it is the hot spot of both callers.
+        return fit_gain_offset(before[::2, ::2], after[::2, ::2])
+    except ValueError:
+        return None
+
+
 def _lighting_row(before: np.ndarray, after: np.ndarray) -> dict[str, float]:
     """How a lit variant differs from its unlit partner: fitted gain and per-channel shift (NaN
     when clipping left too few pixels to fit), mean brightness change, saturated fraction."""
     brightness = float(after.astype(np.float64).mean() - before.astype(np.float64).mean())
     saturated = float(np.mean((after == 0) | (after == 255)))
-    try:
-        # Every other row and column: the fit needs no more pixels, and it is the hot spot.
-        gain, offset = fit_gain_offset(before[::2, ::2], after[::2, ::2])
-    except ValueError:
-        gain, offset = float("nan"), np.full(3, np.nan)
+    fitted = _subsampled_gain_offset(before, after)
+    gain, offset = fitted if fitted is not None else (float("nan"), np.full(3, np.nan))
     shift = offset / gain
     return {"gain": gain, "shift_0": shift[0], "shift_1": shift[1], "shift_2": shift[2],
             "brightness": brightness, "saturated": saturated}  # fmt: skip
@@ -438,10 +446,10 @@ def _affine_residual(ours: np.ndarray, theirs: np.ndarray) -> float:
     """Mean absolute difference left after the best common-gain, per-channel-offset colour map
     from `ours` to `theirs`: the geometry and the form of the lighting, whatever the alphas
     (NaN when ours is too saturated to fit)."""
-    try:
-        gain, offset = fit_gain_offset(ours[::2, ::2], theirs[::2, ::2])
-    except ValueError:
+    fitted = _subsampled_gain_offset(ours, theirs)
+    if fitted is None:
         return float("nan")
+    gain, offset = fitted
     mapped = np.clip(ours.astype(np.float64) * gain + offset, 0, 255)
     return _mad(mapped, theirs)
 

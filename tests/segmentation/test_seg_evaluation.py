@@ -7,6 +7,7 @@ from rsn.segmentation.evaluation import (
     best_point,
     curve_from_counts,
     curve_from_scores,
+    fold_curves,
     pr_auc,
     summarize,
     thinned,
@@ -66,3 +67,18 @@ def test_summary_per_fold_and_thinning():
     assert summary["max_f1_std"] == pytest.approx(np.std(summary["per_fold"]["max_f1"], ddof=1))
     small = thinned(folds[0], 20)
     assert len(small.recall) <= 22 and best_point(small)["max_f1"] == best_point(folds[0])["max_f1"]
+
+
+def test_fold_curves_pool_the_folds_bins():
+    # Two folds of two bins: fold 0 gets every positive of score 2, fold 1 the negatives of 1.
+    scores = np.array([[2.0, 1.0], [2.0, 1.0]])
+    positives = np.array([[3, 0], [1, 0]])
+    negatives = np.array([[0, 1], [1, 4]])
+    pooled, per_fold = fold_curves(scores, positives, negatives)
+    np.testing.assert_allclose(pooled.threshold, [2.0, 1.0])
+    np.testing.assert_allclose(pooled.precision, [4 / 5, 4 / 10])
+    np.testing.assert_allclose(pooled.recall, [1.0, 1.0])
+    assert len(per_fold) == 2
+    np.testing.assert_allclose(per_fold[0].precision, [1.0, 3 / 4])
+    np.testing.assert_allclose(per_fold[1].precision, [1 / 2, 1 / 6])
+    assert (per_fold[1].positives, per_fold[1].negatives) == (1, 5)

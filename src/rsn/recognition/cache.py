@@ -48,7 +48,11 @@ def write_cache(path: Path, index: pd.DataFrame, descriptions: Sequence[Descript
                 "angle_deg": np.nan if roi is None else roi.angle_deg,
             }
         )
-    found = [(row["sample"], d.roi) for row, d in zip(rows, descriptions, strict=True) if d.roi]
+    found = [
+        (row["sample"], d.roi)
+        for row, d in zip(rows, descriptions, strict=True)
+        if d.roi is not None
+    ]
     if not found:
         raise ValueError(f"{path}: no instrument found in any of {len(rows)} images")
     features = stack_features(descriptions)

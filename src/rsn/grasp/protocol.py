@@ -370,9 +370,8 @@ def _plan(client, bodies, layout, grasp, seed, spec, sigma_ref):
             (float(depth[row, col]) - camera["depth_offset"]) / camera["depth_levels_per_mm"] / 1000
         )
 
-    inset = int(
-        round(pose_cfg["inset_mm"] / 1000 / resolution * 2)
-    )  # chord samples are 0.5 px apart
+    # Chord samples are 0.5 px apart, so a pixel of inset is two samples.
+    inset = int(round(pose_cfg["inset_mm"] / 1000 / resolution * 2))
     target_px = pose.chord[min(inset, len(pose.chord) - 1)]
     aim = np.array([*world(target_px), max(0.0, height_at(target_px))])
     outward = world(pose.grasp_point) - world(pose.far_point)

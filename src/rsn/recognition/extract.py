@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 from joblib import Parallel, delayed
 
@@ -122,8 +123,6 @@ def describe_store(
 
 
 def _describe_range(store_path: str, params: Mapping[str, Any], start: int, stop: int):
-    import cv2
-
     # Parallelism is across images; OpenCV's own threads would only contend for the cores.
     cv2.setNumThreads(1)
     store = ImageStore(store_path)

@@ -16,10 +16,10 @@ stages:
     cmd: python stages/augment_segmentation.py --params params.yaml
     deps:
       - stages/augment_segmentation.py
-      - src/rsn/augment.py
       - src/rsn/augment_segmentation.py
       - src/rsn/labelme.py
       - src/rsn/imagestore.py
+      - src/rsn/images.py
       - ${paths.raw}
     params:
       - augment.segmentation
@@ -32,12 +32,12 @@ stages:
     cmd: python stages/augment_recognition.py --params params.yaml
     deps:
       - stages/augment_recognition.py
-      - src/rsn/augment.py
       - src/rsn/augment_recognition.py
-      - src/rsn/augment_segmentation.py
       - src/rsn/pca_lighting.py
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
+      - src/rsn/dataset.py
+      - src/rsn/images.py
       - ${paths.raw}
     params:
       - seed
@@ -65,6 +65,7 @@ stages:
       - src/rsn/segmentation/codebook.py
       - src/rsn/segmentation/backprojection.py
       - src/rsn/segmentation/evaluation.py
+      - src/rsn/dataset.py
       - ${paths.segmentation_set}
     params:
       - seed
@@ -146,6 +147,9 @@ stages:
       - src/rsn/segmentation/frames.py
       - src/rsn/segmentation/folds.py
       - src/rsn/segmentation/mayo.py
+      - src/rsn/dataset.py
+      - src/rsn/segmentation/patch_features.py
+      - src/rsn/segmentation/patches.py
       - ${paths.segmentation_set}
       - ${paths.segmentation_proposed}
       - ${paths.segmentation_grabcut}
@@ -202,6 +206,11 @@ stages:
       - src/rsn/recognition/cache.py
       - src/rsn/recognition/figures.py
       - src/rsn/seeding.py
+      - src/rsn/imagestore.py
+      - src/rsn/recognition/background.py
+      - src/rsn/recognition/extract.py
+      - src/rsn/recognition/features.py
+      - src/rsn/recognition/roi.py
       - ${paths.recognition}
     params:
       - seed
@@ -230,6 +239,9 @@ stages:
       - src/rsn/recognition/features.py
       - src/rsn/recognition/cache.py
       - src/rsn/seeding.py
+      - src/rsn/imagestore.py
+      - src/rsn/recognition/background.py
+      - src/rsn/recognition/roi.py
       - ${paths.recognition}
       - ${paths.recognition_regenerated}
       - ${paths.recognition_published}
@@ -257,6 +269,8 @@ stages:
       - src/rsn/grasp/pose.py
       - src/rsn/grasp/protocol.py
       - src/rsn/seeding.py
+      - src/rsn/grasp/forces.py
+      - src/rsn/grasp/traces.py
     params:
       - seed
       - grasp.validation
@@ -311,6 +325,8 @@ stages:
       - src/rsn/grasp/analysis.py
       - src/rsn/grasp/figures.py
       - src/rsn/grasp/traces.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/pose.py
       - ${paths.grasp_traces}
       - ${paths.grasp_sigma}
     params:
@@ -334,6 +350,8 @@ stages:
       - src/rsn/grasp/pose.py
       - src/rsn/grasp/figures.py
       - src/rsn/imagestore.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/traces.py
       - ${paths.segmentation_set}
       - ${paths.grasp_sigma}
     params:

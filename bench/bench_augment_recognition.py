@@ -23,7 +23,7 @@ from rsn.augment_recognition import (
     transform,
     variant_of,
 )
-from rsn.augment_segmentation import read_image
+from rsn.images import read_image
 from rsn.pca_lighting import apply_pca_lighting, fit_pca_lighting
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,6 +1,6 @@
-"""DVC stage ``augment_recognition``: the augmented recognition set (see rsn.augment)."""
+"""DVC stage ``augment_recognition``: the recognition sets (rsn.augment_recognition)."""
 
-from rsn.augment import run_recognition
+from rsn.augment_recognition import run_recognition
 from rsn.cli import stage_main
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
-"""DVC stage ``augment_segmentation``: the augmented segmentation set (see rsn.augment)."""
+"""DVC stage ``augment_segmentation``: the segmentation set (rsn.augment_segmentation)."""
 
-from rsn.augment import run_segmentation
+from rsn.augment_segmentation import run_segmentation
 from rsn.cli import stage_main
 
 if __name__ == "__main__":

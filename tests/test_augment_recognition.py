@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 
-from rsn.augment import run_recognition
 from rsn.augment_recognition import (
     CLASSES,
     IMAGES_DIR,
@@ -21,11 +20,12 @@ from rsn.augment_recognition import (
     find_duplicates,
     group_ids,
     published_path,
+    run_recognition,
     transform,
     variant_of,
 )
-from rsn.augment_segmentation import read_image
 from rsn.cli import CONF_DIR
+from rsn.images import read_image
 from rsn.imagestore import ImageStore
 from rsn.pca_lighting import alpha_sigma, fit_gain_offset, fit_pca_lighting
 

@@ -9,8 +9,12 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from rsn.augment import run_segmentation
-from rsn.augment_segmentation import compare_with_published, read_original, rotate
+from rsn.augment_segmentation import (
+    compare_with_published,
+    read_original,
+    rotate,
+    run_segmentation,
+)
 from rsn.imagestore import ImageStore
 
 SEG = "instrument_segmentation_dataset"

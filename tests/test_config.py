@@ -58,3 +58,58 @@ def test_dvc_yaml_paths_come_from_params() -> None:
             for part in key.split("."):
                 assert part in node, f"stage {name}: param {key} not in params.yaml"
                 node = node[part]
+
+
+# Wrappers that run a stage but cannot change what it writes: not DVC deps, so that editing
+# them does not invalidate every cached output.
+_WRAPPERS = {"rsn/cli.py", "rsn/tracking.py", "rsn/io.py", "rsn/__init__.py"}
+
+
+def _rsn_imports(path: Path, src: Path) -> set[str]:
+    """The rsn modules `path` imports, transitively, as ``rsn/....py`` paths below `src`."""
+    import ast
+
+    seen: set[str] = set()
+    stack = [path]
+    while stack:
+        tree = ast.parse(stack.pop().read_text())
+        for node in ast.walk(tree):
+            names = []
+            if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                names = [node.module] + [f"{node.module}.{alias.name}" for alias in node.names]
+            elif isinstance(node, ast.Import):
+                names = [alias.name for alias in node.names]
+            for name in names:
+                if not name.startswith("rsn"):
+                    continue
+                for candidate in (
+                    f"{name.replace('.', '/')}.py",
+                    f"{name.replace('.', '/')}/__init__.py",
+                ):
+                    if (src / candidate).is_file() and candidate not in seen:
+                        seen.add(candidate)
+                        stack.append(src / candidate)
+    return seen
+
+
+def _has_code(path: Path) -> bool:
+    """False for a module that is only a docstring (a package's ``__init__.py``)."""
+    import ast
+
+    body = ast.parse(path.read_text()).body
+    return any(
+        not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant)) for node in body
+    )
+
+
+def test_every_stage_lists_the_library_modules_it_imports_as_deps() -> None:
+    repo = CONF_DIR.parent
+    dvc_yaml = yaml.safe_load((repo / "dvc.yaml").read_text())
+    for name, stage in dvc_yaml["stages"].items():
+        script = repo / stage["cmd"].split()[1]
+        deps = {dep for dep in stage.get("deps", [])}
+        needed = {f"src/{module}" for module in _rsn_imports(script, repo / "src")}
+        needed -= {f"src/{module}" for module in _WRAPPERS}
+        needed = {module for module in needed if _has_code(repo / module)}
+        missing = sorted(needed - deps)
+        assert not missing, f"stage {name}: imports {missing} but does not list them as deps"

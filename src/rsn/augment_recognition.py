@@ -69,10 +69,10 @@ import pandas as pd
 from omegaconf import DictConfig
 from tqdm import tqdm
 
-from rsn.augment_segmentation import psnr, read_image
 from rsn.dataset import sha256_of
+from rsn.images import psnr, read_image
 from rsn.imagestore import ImageStore, write_store
-from rsn.io import atomic_path
+from rsn.io import atomic_path, write_json
 from rsn.pca_lighting import (
     PcaLighting,
     alpha_sigma,
@@ -670,3 +670,21 @@ def _regenerated_samples(
             closeness.append(row)
             yield row_metadata, {"image": image}
             sample += 1
+
+
+def run_recognition(cfg: DictConfig) -> dict[str, Any]:
+    """Stage ``augment_recognition``: write the published and regenerated sets, compare them."""
+    reports = Path(cfg.paths.augment_reports) / "recognition"
+    metrics = build_recognition_sets(
+        Path(cfg.paths.raw),
+        cfg.augment.recognition,
+        seed=int(cfg.seed),
+        published_out=Path(cfg.paths.recognition_published),
+        regenerated_out=Path(cfg.paths.recognition_regenerated),
+        report_dir=reports,
+    )
+    write_json(Path(cfg.paths.augment_reports) / "recognition.json", metrics)
+    return {
+        "metrics": metrics,
+        "artifacts": [reports, Path(cfg.paths.augment_reports) / "recognition.json"],
+    }

@@ -12,32 +12,27 @@ The authors' sample ``i`` is original ``i // 8 + 1`` at angle ``45 * (i % 8)``.
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
+import pandas as pd
+from joblib import Parallel, delayed
+from omegaconf import DictConfig
+from tqdm import tqdm
 
+from rsn.images import psnr, read_image
+from rsn.imagestore import write_store
+from rsn.io import write_json
 from rsn.labelme import CLASSES, label_from_colors, rasterise, read_annotation
+
+log = logging.getLogger(__name__)
 
 SEGMENTATION_DIR = "instrument_segmentation_dataset"
 ORIGINALS = range(1, 61)
 _SMOOTH = ("color", "depth")
-
-
-def read_image(path: Path, *, color: bool) -> np.ndarray:
-    """Decode the JPEG at `path`: ``(H, W, 3)`` BGR or ``(H, W)`` gray uint8.
-
-    Raises
-    ------
-    ValueError
-        Naming `path`, when it is missing or not a decodable image.
-    """
-    if not path.is_file():
-        raise ValueError(f"{path}: image file missing")
-    image = cv2.imread(str(path), cv2.IMREAD_COLOR if color else cv2.IMREAD_GRAYSCALE)
-    if image is None:
-        raise ValueError(f"{path}: corrupt or unreadable image")
-    return image
 
 
 def read_original(raw: Path, original: int) -> dict[str, np.ndarray]:
@@ -96,19 +91,6 @@ def rotate(fields: dict[str, np.ndarray], angle: float) -> dict[str, np.ndarray]
     }
 
 
-def psnr(ours: np.ndarray, theirs: np.ndarray, mask: np.ndarray | None = None) -> float:
-    """Peak signal-to-noise ratio (dB) of two uint8 images, over the pixels in `mask` if given.
-
-    Parameters
-    ----------
-    ours, theirs : (H, W) or (H, W, C) uint8
-    mask : (H, W) bool, optional
-    """
-    difference = ours.astype(np.float64) - theirs
-    mse = np.mean((difference[mask] if mask is not None else difference) ** 2)
-    return float(10 * np.log10(255.0**2 / mse)) if mse > 0 else float("inf")
-
-
 def _mean_iou(ours: np.ndarray, theirs: np.ndarray) -> float:
     ious = []
     for class_id in range(len(CLASSES)):
@@ -144,3 +126,57 @@ def compare_with_published(
         "label_mean_iou": _mean_iou(ours["label"], label),
         "mayo_iou": float((ours_mayo & mayo).sum() / max((ours_mayo | mayo).sum(), 1)),
     }
+
+
+def _rotations_of(raw: Path, original: int, angles: list[float], compare: bool):
+    fields = read_original(raw, original)
+    rotated = [rotate(fields, angle) for angle in angles]
+    closeness = []
+    if compare:
+        for angle, sample in zip(angles, rotated, strict=True):
+            # The authors published only the 8 multiples of 45 degrees.
+            if angle % 45 == 0 and 0 <= angle < 360:
+                closeness.append(
+                    {"original": original, "angle": angle}
+                    | compare_with_published(raw, original, int(angle) // 45, sample)
+                )
+    return rotated, closeness
+
+
+def run_segmentation(cfg: DictConfig) -> dict[str, Any]:
+    """Stage ``augment_segmentation``: write the rotated set and measure it against the authors'."""
+    settings = cfg.augment.segmentation
+    raw = Path(cfg.paths.raw)
+    originals = list(settings.originals) if settings.originals is not None else list(ORIGINALS)
+    angles = [float(angle) for angle in settings.angles]
+    unknown = sorted(set(originals) - set(ORIGINALS))
+    if unknown:
+        raise ValueError(f"augment.segmentation.originals: {unknown} not in 1..60")
+
+    jobs = Parallel(n_jobs=int(settings.n_jobs), return_as="generator")(
+        delayed(_rotations_of)(raw, original, angles, bool(settings.compare_with_published))
+        for original in originals
+    )
+    closeness: list[dict[str, float]] = []
+
+    def samples():
+        number = 0
+        progress = tqdm(zip(originals, jobs, strict=True), total=len(originals), desc="rotate")
+        for original, (rotated, measured) in progress:
+            closeness.extend(measured)
+            for angle, fields in zip(angles, rotated, strict=True):
+                yield {"sample": number, "original": original, "angle": angle}, fields
+                number += 1
+
+    store = write_store(cfg.paths.segmentation_set, samples())
+    metrics: dict[str, Any] = {"samples": len(store), "originals": len(originals)}
+    if closeness:
+        table = pd.DataFrame(closeness)
+        metrics["vs_published"] = {
+            column: {"mean": float(table[column].mean()), "min": float(table[column].min())}
+            for column in ("color_psnr_db", "label_mean_iou", "mayo_iou")
+        }
+    reports = Path(cfg.paths.augment_reports)
+    write_json(reports / "segmentation.json", metrics)
+    log.info("segmentation set: %d samples from %d originals", len(store), len(originals))
+    return {"metrics": metrics, "artifacts": [reports / "segmentation.json"]}

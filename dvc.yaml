@@ -551,6 +551,8 @@ stages:
     outs:
       - ${paths.claims}:
           cache: false
+      - ${paths.headline}:
+          cache: false
 
   report:
     cmd: python stages/report.py --params params.yaml
@@ -580,17 +582,13 @@ stages:
       - ${paths.report_html}:
           cache: false
 
-# What `dvc metrics show` and `dvc exp show` list: the headline of each experiment of the paper
-# (and the search trial, what a `dvc exp run --queue` grid of recognize_search compares). The
-# other JSON outputs (augmentation fidelity, feature counts, sigma_ref, simulation details) stay
-# outputs beside them, read by the report; per-fold detail belongs in those, not here.
+# What `dvc metrics show` and `dvc exp show` list: one small file of headline numbers (the
+# claims' `headline` names, conf/report/claims.yaml, and the verdict counts), so both fit a
+# terminal. The detail (intervals, per-fold numbers, the search trial) stays in the stages' JSON
+# outputs: `dvc metrics show reports/recognition/metrics.json` shows any of them, and
+# `python -m rsn.sweep --dvc-exps --metric FILE:KEY` compares experiments on any of them.
 metrics:
-  - ${paths.claims}
-  - ${paths.segmentation_reports}/metrics.json
-  - ${paths.recognition_reports}/metrics.json
-  - ${paths.recognition_reports}/search.json
-  - ${paths.recognition_reports}/robustness.json
-  - ${paths.grasp_metrics}
+  - ${paths.headline}
 
 plots:
   - segmentation PR curves (grouped, the compared frames):

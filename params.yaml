@@ -30,6 +30,7 @@ paths:
   recognition: data/recognition
   recognition_reports: reports/recognition
   claims: reports/claims.json
+  headline: reports/headline.json
   report_html: reports/index.html
   report_md: reports/REPORT.md
 dataset:
@@ -436,6 +437,7 @@ report:
     is reproduced when every measurement that shows it passes its check.
   claims:
   - id: segmentation_level
+    headline: seg_max_f1
     claim: The proposed segmentation reaches max F1 0.90
     section: Instrument Pack Segmentation Experiment (Figure 11)
     kind: level
@@ -503,6 +505,7 @@ report:
     margin: 0.02
     test: paired bootstrap over originals, one-sided
   - id: grabcut_level
+    headline: grabcut_max_f1
     claim: grabCut reaches max F1 0.84
     section: Instrument Pack Segmentation Experiment (Figure 11)
     kind: level
@@ -527,6 +530,7 @@ report:
     tolerance: 0.03
     test: bootstrap over originals, 95%
   - id: rg_success_level
+    headline: rg_success
     claim: Reactive grasping picks with success rate 0.92
     section: Reactive Grasping Experiment (Figure 13)
     kind: level
@@ -539,6 +543,7 @@ report:
     tolerance: 0.05
     test: Wilson 95% interval over the powered study's scenes
   - id: olg_success_level
+    headline: olg_success
     claim: Open-loop grasping picks with success rate 0.64
     section: Reactive Grasping Experiment (Figure 13)
     kind: level
@@ -595,6 +600,7 @@ report:
     margin: 0.03
     test: exact McNemar on the paired scenes' false alarms per trial, one-sided
   - id: rg_false_alarm_level
+    headline: rg_false_alarms
     claim: 6 of RG's 46 successful picks lift several instruments (13%)
     section: Reactive Grasping Experiment
     kind: level
@@ -648,6 +654,7 @@ report:
       value: 0.95
     test: sensing bench, steel plate at known tilts 0-20 deg in 8 azimuths
   - id: recognition_level
+    headline: rec_accuracy
     claim: ROI-HOG with an RBF SVM recognises the instruments with accuracy 0.948
     section: Instrument Recognition Experiment (Figure 14)
     kind: level

@@ -8,7 +8,6 @@ import re
 import subprocess
 from pathlib import Path
 
-import pytest
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
@@ -21,14 +20,7 @@ def _leaves(tree: dict) -> int:
 
 def test_the_metrics_list_names_the_headline_files_only() -> None:
     listed = yaml.safe_load((REPO / "dvc.yaml").read_text())["metrics"]
-    assert listed == [
-        "${paths.claims}",
-        "${paths.segmentation_reports}/metrics.json",
-        "${paths.recognition_reports}/metrics.json",
-        "${paths.recognition_reports}/search.json",
-        "${paths.recognition_reports}/robustness.json",
-        "${paths.grasp_metrics}",
-    ]
+    assert listed == ["${paths.headline}"]
 
 
 def _uncached_outs() -> list[str]:
@@ -67,11 +59,6 @@ def _sizes() -> str:
     return ", ".join(sizes)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="until each package shrinks its headline file (keys per file: see the message); "
-    "strict: remove this mark once it passes",
-)
 def test_dvc_metrics_show_fits_a_terminal() -> None:
     shown = subprocess.run(
         ["dvc", "metrics", "show"], cwd=REPO, capture_output=True, text=True, check=True

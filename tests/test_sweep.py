@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 
-from rsn.sweep import main, read_mlflow, read_multirun, summarise
+from rsn.sweep import main, summarise
+from rsn.sweep_trials import read_dvc_exps, read_mlflow, read_multirun
 from rsn.tracking import stage_run
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -97,3 +99,66 @@ def test_the_same_sweep_is_read_back_from_mlflow(
     summary = summarise(trials, "search.validation_accuracy.efd")
     assert summary.best == [1] and summary.warnings == []
     assert len(read_mlflow(uri, "rsn", "recognize_search", "/old")) == 2
+
+
+def _dvc_project(root: Path) -> Path:
+    """A git + DVC project whose stage writes a declared metric and an undeclared report."""
+
+    def sh(*command: str) -> None:
+        subprocess.run(command, cwd=root, check=True, capture_output=True)
+
+    root.mkdir()
+    sh("git", "init", "-q")
+    sh("git", "config", "user.email", "test@example.org")
+    sh("git", "config", "user.name", "test")
+    sh("dvc", "init", "-q")
+    (root / "params.yaml").write_text("order: 3\n")
+    (root / "score.py").write_text(
+        "import json, os, yaml\n"
+        "order = yaml.safe_load(open('params.yaml'))['order']\n"
+        "os.makedirs('reports', exist_ok=True)\n"
+        "json.dump({'accuracy': 0.5}, open('reports/headline.json', 'w'))\n"
+        "search = {'validation': {'efd': 1 - abs(order - 4) / 10}}\n"
+        "json.dump(search, open('reports/search.json', 'w'))\n"
+    )
+    (root / "dvc.yaml").write_text(
+        yaml.safe_dump(
+            {
+                "stages": {
+                    "score": {
+                        "cmd": "python score.py",
+                        "deps": ["score.py"],
+                        "params": ["order"],
+                        "outs": [
+                            {"reports/headline.json": {"cache": False}},
+                            {"reports/search.json": {"cache": False}},
+                        ],
+                    }
+                },
+                "metrics": ["reports/headline.json"],
+            }
+        )
+    )
+    sh("dvc", "repro", "-q")
+    sh("git", "add", "-A")
+    sh("git", "commit", "-qm", "baseline")
+    for order in (2, 4, 6):
+        sh("dvc", "exp", "run", "-q", "-S", f"order={order}")
+    return root
+
+
+def test_dvc_experiments_are_compared_on_a_report_metrics_leaves_out(tmp_path: Path) -> None:
+    repo = _dvc_project(tmp_path / "project")
+    trials = read_dvc_exps(repo, files=["reports/search.json"])
+    by_order = {t.overrides["order"]: t.metrics for t in trials}
+    assert sorted(by_order) == [2, 4, 6]
+    assert {k: m["reports/search.json:validation.efd"] for k, m in by_order.items()} == {
+        2: pytest.approx(0.8),
+        4: pytest.approx(1.0),
+        6: pytest.approx(0.8),
+    }
+    assert all(m["reports/headline.json:accuracy"] == 0.5 for m in by_order.values())
+    summary = summarise(trials, "reports/search.json:validation.efd")
+    assert [summary.table.loc[i, "order"] for i in summary.best] == [4]
+    with pytest.raises(ValueError, match=r"reports/absent\.json: not in experiment commit"):
+        read_dvc_exps(repo, files=["reports/absent.json"])

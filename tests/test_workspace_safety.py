@@ -184,3 +184,15 @@ def test_a_queued_experiments_runs_land_in_the_main_checkouts_store(smoke_worksp
     params = runs[0].data.params
     assert params["dataset.timeout_s"] == "4" and all(k.startswith("dataset.") for k in params)
     assert not list((work / ".dvc/tmp").glob("exps/**/mlflow.db"))
+    # The README's view of the experiments fits a terminal: the changed params and headline
+    # metrics, without the deps' hashes (every column named by a path).
+    shown = subprocess.run(
+        ["dvc", "exp", "show", "--md", "--only-changed", "--drop", "/"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    assert "dataset.timeout_s" in shown.splitlines()[0], shown
+    assert max(len(line) for line in shown.splitlines()) <= 200, shown

@@ -39,5 +39,6 @@ recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition
 # report
 claims: ${.reports}/claims.json
+headline: ${.reports}/headline.json
 report_html: ${.reports}/index.html
 report_md: ${.reports}/REPORT.md

@@ -10,9 +10,14 @@ claims_rule: >-
   5%) in the paper's direction, not reproduced when the interval of the difference excludes every
   difference of at least the claim's margin, inconclusive otherwise. A mechanism is reproduced
   when every measurement that shows it passes its check.
+# A claim with a `headline` name also writes its `ours` under that name into paths.headline,
+# the one file of dvc.yaml's `metrics:` (with the verdict counts): a few short keys, so that
+# `dvc metrics show` and `dvc exp show --md` fit a terminal. Intervals and the rest stay in
+# paths.claims and the concerns' metrics files.
 claims:
   # --- "Instrument Pack Segmentation Experiment", Figure 11 ------------------------------------
   - id: segmentation_level
+    headline: seg_max_f1
     claim: "The proposed segmentation reaches max F1 0.90"
     section: Instrument Pack Segmentation Experiment (Figure 11)
     kind: level
@@ -73,6 +78,7 @@ claims:
     margin: 0.02
     test: paired bootstrap over originals, one-sided
   - id: grabcut_level
+    headline: grabcut_max_f1
     claim: "grabCut reaches max F1 0.84"
     section: Instrument Pack Segmentation Experiment (Figure 11)
     kind: level
@@ -98,6 +104,7 @@ claims:
     test: bootstrap over originals, 95%
   # --- "Reactive Grasping Experiment", Figure 13 ---------------------------------------------
   - id: rg_success_level
+    headline: rg_success
     claim: "Reactive grasping picks with success rate 0.92"
     section: Reactive Grasping Experiment (Figure 13)
     kind: level
@@ -110,6 +117,7 @@ claims:
     tolerance: 0.05
     test: Wilson 95% interval over the powered study's scenes
   - id: olg_success_level
+    headline: olg_success
     claim: "Open-loop grasping picks with success rate 0.64"
     section: Reactive Grasping Experiment (Figure 13)
     kind: level
@@ -158,6 +166,7 @@ claims:
     margin: 0.03
     test: exact McNemar on the paired scenes' false alarms per trial, one-sided
   - id: rg_false_alarm_level
+    headline: rg_false_alarms
     claim: "6 of RG's 46 successful picks lift several instruments (13%)"
     section: Reactive Grasping Experiment
     kind: level
@@ -200,6 +209,7 @@ claims:
     test: sensing bench, steel plate at known tilts 0-20 deg in 8 azimuths
   # --- "Instrument Recognition Experiment", Figure 14 ----------------------------------------
   - id: recognition_level
+    headline: rec_accuracy
     claim: "ROI-HOG with an RBF SVM recognises the instruments with accuracy 0.948"
     section: Instrument Recognition Experiment (Figure 14)
     kind: level

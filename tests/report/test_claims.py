@@ -112,6 +112,32 @@ def test_every_verdict_follows_from_the_metrics_and_changes_with_them(cfg) -> No
     assert set(turned.values()) == {NOT_REPRODUCED}, turned
 
 
+def test_the_headline_holds_each_named_claims_number_and_the_counts(cfg) -> None:
+    claims = _claims(cfg)
+    _write(_evidence(claims, holds=True))
+    run(cfg)
+    rows = {row["id"]: row for row in read_metrics(cfg.paths.claims)["claims"]}
+    named = {
+        claim["headline"]: rows[claim["id"]]["ours"] for claim in claims if "headline" in claim
+    }
+    assert len(named) >= 5
+    assert read_metrics(cfg.paths.headline) == named | {
+        "reproduced": len(claims),
+        "not_reproduced": 0,
+        "inconclusive": 0,
+    }
+
+
+def test_a_headline_on_a_mechanism_is_refused(cfg) -> None:
+    claims = _claims(cfg)
+    mechanism = next(claim for claim in claims if claim["kind"] == "mechanism")
+    mechanism["headline"] = "contact"
+    _write(_evidence(claims, holds=True))
+    cfg.report.claims = claims
+    with pytest.raises(ValueError, match="no single number for headline 'contact'"):
+        run(cfg)
+
+
 def test_a_missing_metrics_file_is_named(cfg) -> None:
     with pytest.raises(ValueError, match=r"metrics\.json: metrics file missing"):
         run(cfg)

@@ -11,8 +11,14 @@ says, its section, the paper's number(s), its kind (level, ordering, mechanism; 
      "verdicts": {id: verdict, ...},
      "counts": {"reproduced": k, "not reproduced": k, "inconclusive": k}}
 
-(``verdicts`` and ``counts`` are what ``dvc metrics show`` and ``dvc exp show`` display; the
-list keeps the claims in the paper's order for the report and the README.)
+(the list keeps the claims in the paper's order for the report and the README), and
+``paths.headline``, the one file of ``dvc.yaml``'s ``metrics:``: the ``ours`` of every claim
+that has a ``headline`` name, under that name, and the verdict counts::
+
+    {"seg_max_f1": 0.867, ..., "reproduced": k, "not_reproduced": k, "inconclusive": k}
+
+A dozen short keys, so that ``dvc metrics show`` and ``dvc exp show --md`` fit a terminal;
+``dvc metrics show reports/claims.json`` (or any metrics file) shows the detail.
 """
 
 from __future__ import annotations
@@ -158,4 +164,39 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         cfg.paths.claims,
         {"claims": rows, "verdicts": {row["id"]: row["verdict"] for row in rows}, "counts": counts},
     )
-    return {"metrics": {"claims": len(rows), **counts}, "artifacts": [cfg.paths.claims]}
+    write_json(cfg.paths.headline, headline(claims, rows, counts))
+    return {
+        "metrics": {"claims": len(rows), **counts},
+        "artifacts": [cfg.paths.claims, cfg.paths.headline],
+    }
+
+
+def headline(
+    claims: list[Mapping[str, Any]], rows: list[dict[str, Any]], counts: Mapping[str, int]
+) -> dict[str, Any]:
+    """The headline file: each headline claim's ``ours`` under its name, then the counts.
+
+    Raises
+    ------
+    ValueError
+        When a headline name repeats or names a claim whose ``ours`` is not one number (a
+        mechanism's checks).
+    """
+    named = [
+        (claim["headline"], row)
+        for claim, row in zip(claims, rows, strict=True)
+        if "headline" in claim
+    ]
+    names = [name for name, _ in named]
+    repeated = sorted({name for name in names if names.count(name) > 1})
+    if repeated:
+        raise ValueError(f"report.claims: headline name(s) {repeated} appear more than once")
+    out: dict[str, Any] = {}
+    for name, row in named:
+        if row["ours"] is not None and not isinstance(row["ours"], int | float):
+            raise ValueError(
+                f"report.claims: claim {row['id']!r} ({row['kind']}) has no single number for "
+                f"headline {name!r}; give headlines to level or ordering claims"
+            )
+        out[name] = row["ours"]
+    return out | {verdict.replace(" ", "_"): count for verdict, count in counts.items()}

@@ -491,6 +491,8 @@ stages:
       - ${paths.grasp_trials}
       - ${paths.grasp_sigma}
       - ${paths.grasp_sensing_bench}
+      # A real robot's force logs (grasp.source = logs): tracked, so new logs rerun the stage.
+      - ${grasp.logs}
     params:
       - grasp.source
       - grasp.logs

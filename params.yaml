@@ -196,7 +196,7 @@ grasp:
       - 10
       - 15
   source: sim
-  logs: null
+  logs: logs/grasp
   standing_fraction: 0.4
   settle_s: 0.5
   dynamic_margin_mm: 30

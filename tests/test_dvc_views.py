@@ -65,3 +65,15 @@ def test_dvc_metrics_show_fits_a_terminal() -> None:
     ).stdout
     widest = max(len(line) for line in shown.splitlines())
     assert widest <= TERMINAL_COLUMNS, f"{widest} columns; leaves per file: {_sizes()}"
+
+
+def test_real_robot_logs_are_a_dependency_of_the_analysis() -> None:
+    """grasp.source = logs reads ``grasp.logs``: a DVC dependency, so new logs rerun the stage
+    instead of leaving reports/grasp stale; the default folder is in git."""
+    stage = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]["grasp_analyse"]
+    assert "${grasp.logs}" in stage["deps"] and "grasp.logs" in stage["params"]
+    logs = yaml.safe_load((REPO / "params.yaml").read_text())["grasp"]["logs"]
+    tracked = subprocess.run(
+        ["git", "ls-files", logs], cwd=REPO, capture_output=True, text=True, check=True
+    ).stdout.split()
+    assert tracked, f"grasp.logs = {logs}: not a folder git carries"

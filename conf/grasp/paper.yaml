@@ -16,9 +16,11 @@ studies:
     scenes_per_type: 2
     added_angles_deg: [0, 3, 6, 10, 15]
 # Where grasp_analyse reads traces: "sim" = the rig's (paths.grasp_traces), "logs" = a folder
-# of real force logs in the same format (rsn.grasp.traces), given in `logs`.
+# of real force logs in the same format (rsn.grasp.traces), given in `logs`. The folder is a
+# DVC dependency of grasp_analyse (dvc.yaml `${grasp.logs}`; a path outside the repository works
+# too), so new or changed logs rerun it; the default holds only its README.
 source: sim
-logs: null
+logs: logs/grasp
 # Share of trials whose target pile is a standing group (the rest lie flat); the paper's
 # Figure 12 tray has both; it gives no share.
 standing_fraction: 0.4

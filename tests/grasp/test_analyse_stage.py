@@ -174,4 +174,7 @@ def test_analyse_replays_real_logs(stage_config, tmp_path):
     assert metrics["powered"] is None and metrics["sensing"] is None
     assert metrics["mcnemar_p"] is None  # no OLG partner for the one RG pick
     with pytest.raises(ValueError, match="grasp.source = logs needs grasp.logs"):
+        grasp_analyse.run(stage_config("grasp_analyse", "grasp.source=logs", "grasp.logs=null"))
+    # The default folder (a DVC dependency) holds only its README until logs are put there.
+    with pytest.raises(ValueError, match=r"logs/grasp: holds no \*\.csv trace files"):
         grasp_analyse.run(stage_config("grasp_analyse", "grasp.source=logs"))

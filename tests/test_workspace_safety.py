@@ -187,7 +187,7 @@ def test_a_queued_experiments_runs_land_in_the_main_checkouts_store(smoke_worksp
     # The README's view of the experiments fits a terminal: the changed params and headline
     # metrics, without the deps' hashes (every column named by a path).
     shown = subprocess.run(
-        ["dvc", "exp", "show", "--md", "--only-changed", "--drop", "/"],
+        ["dvc", "exp", "show", "--md", "--only-changed", "--drop", ".*/.*"],
         cwd=work,
         env=env,
         capture_output=True,

@@ -143,6 +143,7 @@ stages:
       - src/rsn/segmentation/folds.py
       - src/rsn/segmentation/frames.py
       - src/rsn/segmentation/mayo.py
+      - src/rsn/segmentation/morphological_snakes.py
       - src/rsn/segmentation/segment_grabcut.py
       - ${paths.segmentation_set}
     params:
@@ -177,6 +178,7 @@ stages:
       - src/rsn/segmentation/folds.py
       - src/rsn/segmentation/frames.py
       - src/rsn/segmentation/mayo.py
+      - src/rsn/segmentation/morphological_snakes.py
       - src/rsn/segmentation/segment_snake.py
       - ${paths.segmentation_set}
     params:

@@ -6,12 +6,19 @@ Decision Tree, Random Forest and Adaboost ... The default hyper-parameters were 
 are binary machines (libsvm's own multiclass scheme is one-vs-one), so they are wrapped one-vs-
 rest; the trees, the forest and AdaBoost (SAMME) are multiclass by construction. The scaler is
 the pipeline's first step, so it is fitted on the training folds only.
+
+The SVMs are :class:`KernelOvrSVM`: the one-vs-rest machines of ``SVC(kernel="linear")`` or
+``SVC(kernel="rbf")`` (``gamma="scale"``). For long features (HOG, ROI-HOG) the kernel matrix is
+computed once, in BLAS, and shared by every machine (``SVC(kernel="precomputed")``), where
+libsvm would evaluate each kernel entry in its own loop for each machine. The machines solve the
+same problems; their kernel entries differ from libsvm's only in the last bits (bench_recognition
+checks that every out-of-fold prediction is the same).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from sklearn.base import ClassifierMixin
+from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.ensemble import AdaBoostClassifier, RandomForestClassifier
 from sklearn.multiclass import OneVsRestClassifier
 from sklearn.pipeline import Pipeline
@@ -21,12 +28,78 @@ from sklearn.tree import DecisionTreeClassifier
 
 CLASSIFIERS = ("linear_svm", "rbf_svm", "decision_tree", "random_forest", "adaboost")
 
+# Below this length libsvm's own kernel loop costs less than copying an n x n kernel matrix into
+# each machine (bench_recognition: EFD, 12 values, runs 2.5 x slower precomputed; ROI-HOG, 360,
+# 1.3 x faster; HOG, 1,728, 14-21 x faster).
+PRECOMPUTE_MIN_DIMS = 256
+
+
+class KernelOvrSVM(ClassifierMixin, BaseEstimator):
+    """One-vs-rest ``SVC`` (scikit-learn defaults) with one kernel matrix for all its machines.
+
+    Parameters
+    ----------
+    kernel : {"linear", "rbf"}
+        ``"rbf"``: ``exp(-gamma |x - y|^2)``, ``gamma = 1 / (D * X.var())`` of the training
+        matrix, scikit-learn's ``gamma="scale"``.
+
+    Attributes
+    ----------
+    train_ : (n, D) float64
+        The training rows (each machine's support vectors are rows of it, ``support_``).
+    gamma_ : float
+        The RBF width (1.0 for the linear kernel, unused).
+    precomputed_ : bool
+        Whether the machines were fitted on the kernel matrix (``D >=``
+        :data:`PRECOMPUTE_MIN_DIMS`) or on the rows themselves.
+    ovr_ : sklearn.multiclass.OneVsRestClassifier
+        Of ``SVC``, fitted.
+    classes_ : (c,) array
+    """
+
+    def __init__(self, kernel: str = "rbf") -> None:
+        self.kernel = kernel
+
+    def fit(self, X: np.ndarray, y: np.ndarray) -> KernelOvrSVM:
+        """Fit every one-vs-rest machine on the kernel matrix of `X` ``(n, D)``."""
+        if self.kernel not in ("linear", "rbf"):
+            raise ValueError(f"KernelOvrSVM: kernel={self.kernel!r}; use 'linear' or 'rbf'")
+        self.train_ = np.asarray(X, np.float64)
+        variance = self.train_.var()
+        self.gamma_ = 1.0 / (self.train_.shape[1] * variance) if variance != 0 else 1.0
+        self._train_squared = np.einsum("ij,ij->i", self.train_, self.train_)
+        self.precomputed_ = self.train_.shape[1] >= PRECOMPUTE_MIN_DIMS
+        machine = SVC(kernel="precomputed" if self.precomputed_ else self.kernel)
+        self.ovr_ = OneVsRestClassifier(machine).fit(self._machine_input(self.train_), y)
+        self.classes_ = self.ovr_.classes_
+        return self
+
+    def gram(self, X: np.ndarray) -> np.ndarray:
+        """``(m, n)`` kernel between the rows of `X` ``(m, D)`` and the training rows."""
+        X = np.asarray(X, np.float64)
+        product = X @ self.train_.T
+        if self.kernel == "linear":
+            return product
+        squared = np.einsum("ij,ij->i", X, X)[:, None] + self._train_squared[None, :] - 2 * product
+        return np.exp(-self.gamma_ * np.maximum(squared, 0.0))
+
+    def decision_function(self, X: np.ndarray) -> np.ndarray:
+        """``(m, c)`` one-vs-rest decision values."""
+        return self.ovr_.decision_function(self._machine_input(X))
+
+    def predict(self, X: np.ndarray) -> np.ndarray:
+        """``(m,)`` classes."""
+        return self.ovr_.predict(self._machine_input(X))
+
+    def _machine_input(self, X: np.ndarray) -> np.ndarray:
+        return self.gram(X) if self.precomputed_ else np.asarray(X, np.float64)
+
 
 def _estimator(name: str, random_state: int) -> ClassifierMixin:
     if name == "linear_svm":
-        return OneVsRestClassifier(SVC(kernel="linear"))
+        return KernelOvrSVM(kernel="linear")
     if name == "rbf_svm":
-        return OneVsRestClassifier(SVC(kernel="rbf"))
+        return KernelOvrSVM(kernel="rbf")
     if name == "decision_tree":
         return DecisionTreeClassifier(random_state=random_state)
     if name == "random_forest":
@@ -71,20 +144,20 @@ class RbfOvrPredictor:
     """
 
     def __init__(self, pipeline: Pipeline) -> None:
-        scaler, ovr = pipeline.named_steps["standardise"], pipeline.named_steps["classify"]
-        machines = ovr.estimators_
-        if not all(isinstance(m, SVC) and m.kernel == "rbf" for m in machines):
+        scaler, svm = pipeline.named_steps["standardise"], pipeline.named_steps["classify"]
+        if not (isinstance(svm, KernelOvrSVM) and svm.kernel == "rbf"):
             raise ValueError("RbfOvrPredictor needs a fitted make_classifier('rbf_svm') pipeline")
+        machines = svm.ovr_.estimators_
         self._mean = scaler.mean_
         self._scale = scaler.scale_
-        self._vectors = np.concatenate([m.support_vectors_ for m in machines])
+        self._vectors = np.concatenate([svm.train_[m.support_] for m in machines])
         self._squared = np.einsum("ij,ij->i", self._vectors, self._vectors)
         self._coefficients = np.concatenate([m.dual_coef_.ravel() for m in machines])
         per_machine = [len(m.support_) for m in machines]
         self._owner = np.repeat(np.arange(len(machines)), per_machine)
-        self._gamma = np.repeat([m._gamma for m in machines], per_machine)
+        self._gamma = svm.gamma_
         self._intercepts = np.array([m.intercept_[0] for m in machines])
-        self.classes_ = ovr.classes_
+        self.classes_ = svm.classes_
 
     def predict_one(self, features: np.ndarray) -> int:
         """The class of one ``(D,)`` feature vector."""

@@ -15,7 +15,8 @@ method allows:
   pixels outside M_mayo are fixed background, the rest "probably background".
 * :func:`geodesic_masks` (morphological geodesic active contour, the paper's [39]) and
   :func:`chan_vese_masks` (morphological Chan-Vese): the level set after each iteration count,
-  from one run through the iteration callback.
+  from one run through the iteration callback (:mod:`rsn.segmentation.morphological_snakes`:
+  skimage's evolutions with faster curvature operators).
 * :func:`parametric_masks`: the classical (Kass) snake, ``skimage.segmentation.active_contour``
   from a circle of each radius around each pile's centroid; one run per radius and pile.
 
@@ -29,12 +30,9 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 from skimage.filters import gaussian
-from skimage.segmentation import (
-    active_contour,
-    inverse_gaussian_gradient,
-    morphological_chan_vese,
-    morphological_geodesic_active_contour,
-)
+from skimage.segmentation import active_contour, inverse_gaussian_gradient
+
+from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_evolution
 
 
 def pile_seeds(pile: np.ndarray) -> np.ndarray:
@@ -155,8 +153,9 @@ def geodesic_masks(
     seed_radius : float, keyword-only
         Disc radius (px) of the initial level set.
     smoothing, balloon : keyword-only
-        Passed to :func:`skimage.segmentation.morphological_geodesic_active_contour`
-        (``threshold="auto"``); ``balloon > 0`` grows the contour.
+        Passed to :func:`rsn.segmentation.morphological_snakes.geodesic_evolution` (skimage's
+        ``morphological_geodesic_active_contour``, ``threshold="auto"``); ``balloon > 0`` grows
+        the contour.
     alpha, sigma : float, keyword-only
         Passed to :func:`skimage.segmentation.inverse_gaussian_gradient`.
 
@@ -167,14 +166,8 @@ def geodesic_masks(
     edges = inverse_gaussian_gradient(_gray(color), alpha=alpha, sigma=sigma)
 
     def evolve(count, initial, record):
-        morphological_geodesic_active_contour(
-            edges,
-            count,
-            initial,
-            smoothing=smoothing,
-            threshold="auto",
-            balloon=balloon,
-            iter_callback=record,
+        geodesic_evolution(
+            edges, initial, iterations=count, smoothing=smoothing, balloon=balloon, callback=record
         )
 
     initial = _discs(mayo.shape, seeds, seed_radius)
@@ -196,21 +189,22 @@ def chan_vese_masks(
 
     Parameters as for :func:`geodesic_masks`; `smoothing`, `lambda1` (weight of the inside
     region's fit) and `lambda2` (outside) go to
-    :func:`skimage.segmentation.morphological_chan_vese`.
+    :func:`rsn.segmentation.morphological_snakes.chan_vese_evolution` (skimage's
+    ``morphological_chan_vese``).
     Chan-Vese is a two-region model: it partitions the whole image, so it is evaluated only
     inside M_mayo, like the others.
     """
     gray = _gray(color)
 
     def evolve(count, initial, record):
-        morphological_chan_vese(
+        chan_vese_evolution(
             gray,
-            count,
-            init_level_set=initial,
+            initial,
+            iterations=count,
             smoothing=smoothing,
             lambda1=lambda1,
             lambda2=lambda2,
-            iter_callback=record,
+            callback=record,
         )
 
     initial = _discs(mayo.shape, seeds, seed_radius)

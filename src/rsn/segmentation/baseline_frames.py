@@ -242,6 +242,9 @@ def _frame(
     keep: bool,
     cache: Path,
 ) -> tuple[list[dict], np.ndarray | None]:
+    # One OpenCV thread: the workers already fill the cores (`jobs`), and grabCut's k-means
+    # gives the same clusters on any number of threads.
+    cv2.setNumThreads(1)
     frame = load_frame(ImageStore(store_path), sample)
     mayo = None
     region, truth = frame.region, frame.truth

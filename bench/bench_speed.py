@@ -1,0 +1,193 @@
+"""The cold-run speed-ups of the baselines and recognition stages, each against its old path.
+
+Each row times the old and the new path of one piece of work in the same run, in CPU seconds
+of this process on one core (OpenCV and BLAS pinned to one thread), so a busy machine changes
+the absolute times but hardly the ratio, and checks that both give the same result:
+
+* SVM fits (``recognize_evaluate``'s folds, also ``recognize_search`` and
+  ``recognize_robustness``): one-vs-rest ``SVC(kernel=...)`` (the old path) against
+  :class:`~rsn.recognition.classifiers.KernelOvrSVM` (one kernel matrix shared by the machines),
+  both behind the standardisation, fitted on grouped fold 0's training rows of each cached
+  feature and predicting its test rows: same predictions?
+* snake level sets (``segment_snake``): skimage's morphological geodesic active contour and
+  Chan-Vese against :mod:`rsn.segmentation.morphological_snakes`, with the configured candidates
+  on FRAMES compared frames at the snake's scale: the same level set at every iteration?
+
+Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+from omegaconf import OmegaConf
+from skimage.segmentation import (
+    inverse_gaussian_gradient,
+    morphological_chan_vese,
+    morphological_geodesic_active_contour,
+)
+from sklearn.multiclass import OneVsRestClassifier
+from sklearn.pipeline import Pipeline
+from sklearn.preprocessing import StandardScaler
+from sklearn.svm import SVC
+from threadpoolctl import threadpool_limits
+
+from rsn.imagestore import ImageStore
+from rsn.recognition.cache import read_features, read_index
+from rsn.recognition.classifiers import make_classifier
+from rsn.recognition.evaluation import grouped_folds
+from rsn.segmentation.baselines import _discs, _gray, pile_seeds
+from rsn.segmentation.folds import frame_assignments
+from rsn.segmentation.frames import load_frame
+from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_evolution
+
+ROOT = Path(__file__).resolve().parents[1]
+FRAMES = 6
+
+
+def _cpu(function, *args):
+    start = time.process_time()
+    result = function(*args)
+    return time.process_time() - start, result
+
+
+def _row(name: str, old: float, new: float, same: bool) -> None:
+    print(f"{name:34s} old {old:7.2f} s  new {new:7.2f} s  {old / new:5.1f} x  same: {same}")
+
+
+def _fit_predict(model, x_fit: np.ndarray, y_fit: np.ndarray, x_test: np.ndarray) -> np.ndarray:
+    return model.fit(x_fit, y_fit).predict(x_test)
+
+
+def _svm_fits(cfg) -> None:
+    cache = ROOT / cfg.paths.recognition
+    index, features = read_index(cache), read_features(cache)
+    labels = index["cls"].to_numpy()
+    train, test = grouped_folds(
+        labels, index["group"].to_numpy(), folds=int(cfg.recognition.folds), seed=int(cfg.seed)
+    )[0]
+    for feature, values in features.items():
+        usable = np.isfinite(values).all(axis=1)
+        fit_rows, test_rows = train[usable[train]], test[usable[test]]
+        data = (
+            values[fit_rows].astype(np.float64),
+            labels[fit_rows],
+            values[test_rows].astype(np.float64),
+        )
+        for kernel in ("linear", "rbf"):
+            old_model = Pipeline(
+                [
+                    ("standardise", StandardScaler()),
+                    ("classify", OneVsRestClassifier(SVC(kernel=kernel))),
+                ]
+            )
+            old, expected = _cpu(_fit_predict, old_model, *data)
+            new, got = _cpu(_fit_predict, make_classifier(f"{kernel}_svm", random_state=0), *data)
+            name = f"{feature} ({values.shape[1]}) {kernel} SVM, fold 0"
+            _row(name, old, new, bool((expected == got).all()))
+
+
+def _trace(evolve, image: np.ndarray, initial: np.ndarray, options: dict) -> list[np.ndarray]:
+    levels: list[np.ndarray] = []
+    evolve(image, initial.copy(), options, lambda level_set: levels.append(level_set.copy()))
+    return levels
+
+
+def _skimage_geodesic(edges, initial, options, record) -> None:
+    morphological_geodesic_active_contour(
+        edges,
+        max(options["checkpoints"]),
+        initial,
+        smoothing=options["smoothing"],
+        threshold="auto",
+        balloon=options["balloon"],
+        iter_callback=record,
+    )
+
+
+def _fast_geodesic(edges, initial, options, record) -> None:
+    geodesic_evolution(
+        edges,
+        initial,
+        iterations=max(options["checkpoints"]),
+        smoothing=options["smoothing"],
+        balloon=options["balloon"],
+        callback=record,
+    )
+
+
+def _skimage_chan_vese(gray, initial, options, record) -> None:
+    morphological_chan_vese(
+        gray,
+        max(options["checkpoints"]),
+        init_level_set=initial,
+        smoothing=options["smoothing"],
+        lambda1=options["lambda1"],
+        lambda2=options["lambda2"],
+        iter_callback=record,
+    )
+
+
+def _fast_chan_vese(gray, initial, options, record) -> None:
+    chan_vese_evolution(
+        gray,
+        initial,
+        iterations=max(options["checkpoints"]),
+        smoothing=options["smoothing"],
+        lambda1=options["lambda1"],
+        lambda2=options["lambda2"],
+        callback=record,
+    )
+
+
+_SNAKES = {
+    "geodesic": (_skimage_geodesic, _fast_geodesic),
+    "chan_vese": (_skimage_chan_vese, _fast_chan_vese),
+}
+
+
+def _snakes(cfg) -> None:
+    store = ImageStore(ROOT / cfg.paths.segmentation_set)
+    subset = np.flatnonzero(frame_assignments(store.index, cfg)["baseline"].to_numpy())
+    options = OmegaConf.to_container(cfg.segmentation.baselines.snake)
+    scale = float(options["scale"])
+    totals = {kind: [0.0, 0.0, True] for kind in _SNAKES}
+    for sample in subset[:FRAMES]:
+        frame = load_frame(store, int(sample))
+        color = cv2.resize(frame.color, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
+        seeds = np.floor(pile_seeds(frame.pile) * scale).astype(np.int64)
+        gray = _gray(color)
+        for kind, (old_path, new_path) in _SNAKES.items():
+            candidate = options["candidates"][kind]
+            initial = _discs(gray.shape, seeds, candidate["seed_radius"] * scale).astype(np.int8)
+            image = (
+                inverse_gaussian_gradient(gray, alpha=candidate["alpha"], sigma=candidate["sigma"])
+                if kind == "geodesic"
+                else gray
+            )
+            old, expected = _cpu(_trace, old_path, image, initial, candidate)
+            new, got = _cpu(_trace, new_path, image, initial, candidate)
+            same = len(expected) == len(got) and all(
+                (a == b).all() for a, b in zip(expected, got, strict=False)
+            )
+            totals[kind][0] += old
+            totals[kind][1] += new
+            totals[kind][2] &= same
+    for kind, (old, new, same) in totals.items():
+        _row(f"{kind} snake, {FRAMES} frames", old, new, same)
+
+
+def main() -> None:
+    cv2.setNumThreads(1)
+    threadpool_limits(1)
+    cfg = OmegaConf.load(ROOT / "params.yaml")
+    print("CPU seconds of one core, old path vs new, same run")
+    _snakes(cfg)
+    _svm_fits(cfg)
+
+
+if __name__ == "__main__":
+    main()

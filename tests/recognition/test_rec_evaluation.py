@@ -127,11 +127,15 @@ def test_the_array_rbf_predictor_agrees_with_the_pipeline():
 
     features, labels, _ = _dataset(classes=4, seed=2)
     noisy = features + np.random.default_rng(3).normal(0, 1.5, features.shape)
-    model = make_classifier("rbf_svm", random_state=0).fit(noisy[::2], labels[::2])
-    fast = RbfOvrPredictor(model)
-    expected = model.predict(noisy[1::2])
-    assert 0.3 < np.mean(expected == labels[1::2]) < 1.0  # a boundary to get right
-    assert [fast.predict_one(x) for x in noisy[1::2]] == expected.tolist()
+    # Each column 50 times, jittered: past PRECOMPUTE_MIN_DIMS, the shared-kernel machines too.
+    long = np.repeat(noisy, 50, axis=1)
+    long += np.random.default_rng(4).normal(0, 0.3, long.shape)
+    for rows in (noisy, long):
+        model = make_classifier("rbf_svm", random_state=0).fit(rows[::2], labels[::2])
+        fast = RbfOvrPredictor(model)
+        expected = model.predict(rows[1::2])
+        assert 0.3 < np.mean(expected == labels[1::2]) < 1.0  # a boundary to get right
+        assert [fast.predict_one(x) for x in rows[1::2]] == expected.tolist()
     with pytest.raises(ValueError, match="rbf_svm"):
         RbfOvrPredictor(make_classifier("linear_svm", random_state=0).fit(noisy, labels))
 
@@ -146,3 +150,32 @@ def test_instrument_distances_tell_variants_from_originals_and_classes():
     distance = instrument_distances(points, labels, groups)
     assert distance["same_original"] < distance["same_class_other_original"]
     assert distance["same_class_other_original"] < distance["other_class"]
+
+
+@pytest.mark.parametrize("dims", [12, 300])
+@pytest.mark.parametrize("kernel", ["linear", "rbf"])
+def test_the_svms_predict_as_libsvm_one_vs_rest_does(kernel, dims):
+    # 300 dimensions: the shared kernel matrix; 12: libsvm's own kernel.
+    from sklearn.multiclass import OneVsRestClassifier
+    from sklearn.pipeline import Pipeline
+    from sklearn.preprocessing import StandardScaler
+    from sklearn.svm import SVC
+
+    rng = np.random.default_rng(5)
+    labels = rng.integers(0, 4, 240)
+    features = rng.normal(0, 1, (240, dims)) + 0.5 * np.eye(4, dims)[labels] * np.sqrt(dims)
+    features += rng.normal(0, 2.0, features.shape)  # overlapping classes: a boundary to get right
+    train, test = np.arange(0, 240, 2), np.arange(1, 240, 2)
+    reference = Pipeline(
+        [("scale", StandardScaler()), ("svm", OneVsRestClassifier(SVC(kernel=kernel)))]
+    ).fit(features[train], labels[train])
+    model = make_classifier(f"{kernel}_svm", random_state=0).fit(features[train], labels[train])
+    assert model.named_steps["classify"].precomputed_ == (dims >= 256)
+    expected = reference.predict(features[test])
+    assert 0.3 < np.mean(expected == labels[test]) < 1.0
+    np.testing.assert_array_equal(model.predict(features[test]), expected)
+    np.testing.assert_allclose(
+        model.decision_function(features[test]),
+        reference.decision_function(features[test]),
+        atol=1e-9,
+    )

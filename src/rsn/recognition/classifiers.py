@@ -11,8 +11,8 @@ The SVMs are :class:`KernelOvrSVM`: the one-vs-rest machines of ``SVC(kernel="li
 ``SVC(kernel="rbf")`` (``gamma="scale"``). For long features (HOG, ROI-HOG) the kernel matrix is
 computed once, in BLAS, and shared by every machine (``SVC(kernel="precomputed")``), where
 libsvm would evaluate each kernel entry in its own loop for each machine. The machines solve the
-same problems; their kernel entries differ from libsvm's only in the last bits (bench_recognition
-checks that every out-of-fold prediction is the same).
+same problems; their kernel entries differ from libsvm's only in the last bits (bench_speed
+checks that every prediction of a fold is the same, a test that it is on synthetic data).
 """
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ from sklearn.tree import DecisionTreeClassifier
 CLASSIFIERS = ("linear_svm", "rbf_svm", "decision_tree", "random_forest", "adaboost")
 
 # Below this length libsvm's own kernel loop costs less than copying an n x n kernel matrix into
-# each machine (bench_recognition: EFD, 12 values, runs 2.5 x slower precomputed; ROI-HOG, 360,
-# 1.3 x faster; HOG, 1,728, 14-21 x faster).
+# each machine (one fold, one core: EFD, 12 values, ran 2.5 x slower precomputed; ROI-HOG, 360,
+# 1.4 x faster; HOG, 1,728, 8-22 x faster: bench_speed).
 PRECOMPUTE_MIN_DIMS = 256
 
 

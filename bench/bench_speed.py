@@ -11,7 +11,9 @@ the absolute times but hardly the ratio, and checks that both give the same resu
   feature and predicting its test rows: same predictions?
 * snake level sets (``segment_snake``): skimage's morphological geodesic active contour and
   Chan-Vese against :mod:`rsn.segmentation.morphological_snakes`, with the configured candidates
-  on FRAMES compared frames at the snake's scale: the same level set at every iteration?
+  on FRAMES compared frames at the snake's scale: the same level set at every iteration? The
+  third candidate, the parametric snake (unchanged), is timed on the same frames for the
+  stage's share.
 
 Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
 """
@@ -39,9 +41,11 @@ from rsn.imagestore import ImageStore
 from rsn.recognition.cache import read_features, read_index
 from rsn.recognition.classifiers import make_classifier
 from rsn.recognition.evaluation import grouped_folds
+from rsn.segmentation.baseline_frames import _masks, method_units
 from rsn.segmentation.baselines import _discs, _gray, pile_seeds
 from rsn.segmentation.folds import frame_assignments
 from rsn.segmentation.frames import load_frame
+from rsn.segmentation.mayo import mayo_mask
 from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_evolution
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -155,8 +159,17 @@ def _snakes(cfg) -> None:
     options = OmegaConf.to_container(cfg.segmentation.baselines.snake)
     scale = float(options["scale"])
     totals = {kind: [0.0, 0.0, True] for kind in _SNAKES}
+    settings = OmegaConf.to_container(cfg.segmentation)
+    parametric = next(
+        unit
+        for unit in method_units("snake", settings["baselines"]["snake"])
+        if unit["kind"] == "parametric"
+    )
+    unchanged = 0.0
     for sample in subset[:FRAMES]:
         frame = load_frame(store, int(sample))
+        mayo = mayo_mask(frame.depth, **settings["mayo"])
+        unchanged += _cpu(_masks, frame, mayo, parametric, 0)[0]
         color = cv2.resize(frame.color, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
         seeds = np.floor(pile_seeds(frame.pile) * scale).astype(np.int64)
         gray = _gray(color)
@@ -178,6 +191,7 @@ def _snakes(cfg) -> None:
             totals[kind][2] &= same
     for kind, (old, new, same) in totals.items():
         _row(f"{kind} snake, {FRAMES} frames", old, new, same)
+    _row(f"parametric snake, {FRAMES} frames", unchanged, unchanged, True)
 
 
 def main() -> None:

@@ -13,6 +13,12 @@ part of thickness ``t`` at most ``B0 A min(1, t / saturation_thickness)``; when 
 over one part ask for more, their ``B_i`` are scaled down together, so the pull falls with the
 square of that share.
 
+Current. The coil's current ``I`` drives the flux below saturation (``B`` grows with ``I``),
+so every pull, on a face element or propagated, is scaled by the current share
+``(I / I_max)**2`` (:attr:`Magnet.current`, 1 by default: full current, the rating above). The
+saturation cap stays the one at full current (a saturated thin part would lose less than the
+square at a lower current; this reading errs on the side of a weaker hold).
+
 Holding (:class:`Magnet`): a part seated on the face holds until its load exceeds the pull
 along the axis or ``friction * pull`` across it (shear through friction).
 
@@ -132,11 +138,24 @@ class Magnet:
     def __init__(self, client, disc, params: MagnetParams, steel, areas) -> None:
         self.client, self.disc, self.params, self.steel = client, disc, params, steel
         self.areas = areas
+        self.current = 1.0
         self.held: dict[int, tuple] = {}
         self.flux: dict[int, float] = {}
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
         self._velocity = np.zeros(3)
+
+    @property
+    def current(self) -> float:
+        """The coil current as a share of the rated current, in [0, 1]."""
+        return self._current
+
+    @current.setter
+    def current(self, value: float) -> None:
+        value = float(value)
+        if not 0.0 <= value <= 1.0:
+            raise ValueError(f"magnet current share {value}: must lie in [0, 1]")
+        self._current, self._scale = value, value**2
 
     def mass(self, body: int) -> float:
         """Mass of `body` (kg), cached."""
@@ -150,9 +169,10 @@ class Magnet:
 
     def update(self, hits, axis: np.ndarray, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
-        self._pulls, self.flux = element_pulls(
-            hits.gaps, self.areas, hits.bodies, self.steel, self.params
-        )
+        # Held parts keep the pull they seated with at full current (`held` values), so a
+        # change of current acts on them at once.
+        full, self.flux = element_pulls(hits.gaps, self.areas, hits.bodies, self.steel, self.params)
+        self._pulls = full * self._scale
         velocity = np.asarray(pb.getBaseVelocity(self.disc, physicsClientId=self.client)[0])
         acceleration, self._velocity = (velocity - self._velocity) / time_step, velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
@@ -164,13 +184,14 @@ class Magnet:
                     load = load + contact[9] * np.asarray(contact[7])
             normal = -float(load @ axis)  # pulling the part off the face
             shear = float(np.linalg.norm(load - axis * (load @ axis)))
+            pull = pull * self._scale
             if normal > pull or shear > self.params.friction * pull:
                 del self.held[body]
         seated = np.unique(hits.bodies[hits.gaps <= self.SEATED_GAP])
         for body in seated.tolist():
             if body in self.steel and body not in self.held:
                 pose = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
-                pull = float(self._pulls[hits.bodies == body].sum())
+                pull = float(full[hits.bodies == body].sum())
                 self.held[body] = (pb.multiplyTransforms(*inverse, *pose), pull)
 
     def apply(self, hits, axis: np.ndarray, centre: np.ndarray, time_step: float):
@@ -224,6 +245,7 @@ class Magnet:
                     continue
                 # contactNormalOnB points from the other body (B) towards the held one (A).
                 force = np.asarray(contact[7]) * self.params.propagation_force * share
+                force = force * self._scale
                 pb.applyExternalForce(
                     other, -1, force.tolist(), list(contact[6]), pb.WORLD_FRAME, self.client
                 )

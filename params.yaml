@@ -182,6 +182,7 @@ grasp:
   protocols:
   - olg
   - rg
+  - arg
   studies:
     powered:
       scenes_per_type: 50
@@ -227,6 +228,20 @@ grasp:
       friction: 0.2
       propagation_force: 0.5
       reach: 0.015
+  adaptive:
+    level_s: 0.3
+    sense_s: 0.15
+    window_reads: 6
+    current_step: 0.05
+    min_current: 0.15
+    clear_s: 0.15
+    margin_g: 7.5
+    masses_g:
+      retractor: 104
+      scalpel: 15
+      babcock: 37
+      scissors: 69
+      hemostat: 41
   calibration:
     tilt_deg: 20
     press_mm: 3

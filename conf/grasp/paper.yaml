@@ -3,7 +3,8 @@
 
 # "The grasping process was repeated 10 times for each type of instrument" (per protocol).
 trials_per_instrument: 10
-protocols: [olg, rg]
+# arg: the adaptive controller (beyond the paper, its future work; rsn.grasp.adaptive).
+protocols: [olg, rg, arg]
 # The powered study (paired, >= 50 scenes per type, batches for the spread between them) and
 # the sensitivity study (added orientation error, fewer scenes per level to fit the time
 # budget). The paper row is the powered study's first trials_per_instrument scenes and the
@@ -75,6 +76,29 @@ rig:
     friction: 0.2
     propagation_force: 0.5
     reach: 0.015
+
+# The adaptive protocol arg (rsn.grasp.adaptive): at the top of RG's lift, turn the face down
+# over level_s, sense the held load over sense_s (the mean of the last window_reads guard
+# reads); if it exceeds one instrument of the target's type by margin_g (half the lightest,
+# the scalpel), lower the current share by current_step, sensing window_reads guard reads
+# after each step, until it does not, or to
+# min_current (the least current that still holds a scalpel seated on half the face);
+# wait clear_s for what let go to fall out of reach, then back to full current. masses_g:
+# the per-type catalogue masses the robot knows from the recognised type (rsn.grasp.instruments).
+adaptive:
+  level_s: 0.3
+  sense_s: 0.15
+  window_reads: 6
+  current_step: 0.05
+  min_current: 0.15
+  clear_s: 0.15
+  margin_g: 7.5
+  masses_g:
+    retractor: 104
+    scalpel: 15
+    babcock: 37
+    scissors: 69
+    hemostat: 41
 
 calibration:
   # Eq. 6's max: the face tilted so only one sensor's rim touches, pressed past contact.

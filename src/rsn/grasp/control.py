@@ -65,6 +65,12 @@ class Logger:
             }
         )
 
+    def relabel(self, fields: dict) -> None:
+        """Give the trace new per-trial fields, on the rows so far and on those to come."""
+        self.fields = fields
+        for row in self.rows:
+            row.update(fields)
+
     def flush(self, phase: str) -> None:
         """Emit what is pending as a (shorter) sample of `phase`."""
         if self._pending:

@@ -19,6 +19,7 @@ switch-on, and ``failure``, the first thing that went wrong (:data:`FAILURES`).
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +28,7 @@ import pandas as pd
 import pybullet as pb
 
 from rsn.grasp import forces as fz
+from rsn.grasp.adaptive import AdaptiveParams, shed
 from rsn.grasp.calibration import VERTICAL
 from rsn.grasp.camera import camera_view, plan_approach
 from rsn.grasp.control import Gains, Logger, guarded_approach, hold, press, servo_flush, travel
@@ -49,6 +51,7 @@ PARK = np.array([PAD_CENTRE[0], PAD_CENTRE[1], 0.15])
 FAILURES = ("no_contact", "weak_hold", "lost_in_lift", "lost_in_transfer", "knocked_off")
 KNOCKED_MM = 8.0  # the target moved this far before switch-on: knocked
 LAYOUT_DRAWS = 20
+ADAPTIVE_KEYS = ("sensed_g", "held_g", "one_g", "n_sheds", "current")
 
 
 @dataclass(frozen=True)
@@ -128,48 +131,91 @@ def run_scene(
         }
     finally:
         pb.disconnect(client)
-    return [
-        _trial(
-            spec, protocol, grasp, seed, calibration, gains, layout, poses, dynamic, approach, truth
+    trials = {}
+    for group in _branches(protocols):
+        trials.update(
+            _trials(
+                spec,
+                group,
+                grasp,
+                seed,
+                calibration,
+                gains,
+                layout,
+                poses,
+                dynamic,
+                approach,
+                truth,
+            )
         )
+    return [trials[protocol] for protocol in protocols]
+
+
+def _branches(protocols: list[str]) -> list[list[str]]:
+    # arg is RG up to the top of the lift: with both, it branches from RG's run there.
+    shared = "rg" in protocols and "arg" in protocols
+    return [
+        ["rg", "arg"] if shared and protocol == "rg" else [protocol]
         for protocol in protocols
+        if not (shared and protocol == "arg")
     ]
 
 
-def _trial(
-    spec, protocol, grasp, seed, calibration, gains, layout, poses, dynamic, approach, truth
-):
+def _fields(spec: SceneSpec, protocol: str, truth: dict) -> dict[str, Any]:
+    return {
+        "trial": spec.name(protocol),
+        "protocol": protocol,
+        "instrument": spec.instrument,
+        "pose": truth["pose"],
+        "study": spec.study,
+        "scene": spec.scene,
+        "batch": spec.batch,
+        "added_angle_deg": float(spec.added_angle_deg),
+    }
+
+
+def _trials(
+    spec, group, grasp, seed, calibration, gains, layout, poses, dynamic, approach, truth
+) -> dict[str, tuple[pd.DataFrame, dict[str, Any]]]:
+    # One world for the protocols of `group`: the first runs from the start; the others
+    # branch from its state at the top of the lift (pybullet's saveState, the Python side
+    # copied), so they share its approach, sensor noise and all, up to there.
     params = RigParams.from_config(grasp["rig"])
     client = new_world(params)
+    results = {}
     try:
         bodies, _ = build_world(client, layout, poses=poses, dynamic=dynamic)
         steel = {
             b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
         }
-        noise = rng(
-            seed, "grasp", "sensor-noise", spec.study, protocol, spec.instrument, spec.scene
-        )
+        first, target = group[0], bodies[layout.target]
+        noise = rng(seed, "grasp", "sensor-noise", spec.study, first, spec.instrument, spec.scene)
         effector = EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
         effector.step(params.steps_per_read * 6)
         start_time = effector.time
-        fields = {
-            "trial": spec.name(protocol),
-            "protocol": protocol,
-            "instrument": spec.instrument,
-            "pose": truth["pose"],
-            "study": spec.study,
-            "scene": spec.scene,
-            "batch": spec.batch,
-            "added_angle_deg": float(spec.added_angle_deg),
-        }
-        log = Logger(effector, calibration, fields)
-        outcome = pick(
-            effector, protocol, calibration, grasp, approach, client, bodies[layout.target], log
+        log = Logger(effector, calibration, _fields(spec, first, truth))
+        lifted = approach_and_lift(
+            effector, first, calibration, grasp, approach, client, target, log
         )
-        picked = [layout.placements[i].name for i in on_pad(client, bodies)]
-        duration = effector.time - start_time
+        branch = None
+        if len(group) > 1:
+            branch = pb.saveState(physicsClientId=client), copy.deepcopy((effector, log))
+        for protocol in group:
+            if protocol != first:
+                pb.restoreState(branch[0], physicsClientId=client)
+                effector, log = copy.deepcopy(branch[1])
+                log.relabel(_fields(spec, protocol, truth))
+            outcome = finish(effector, protocol, calibration, grasp, client, target, log, lifted)
+            picked = [layout.placements[i].name for i in on_pad(client, bodies)]
+            results[protocol] = _record(
+                log, truth, outcome, picked, round(effector.time - start_time, 6)
+            )
     finally:
         pb.disconnect(client)
+    return results
+
+
+def _record(log, truth, outcome, picked, duration):
     per_trial = {
         "misalignment_deg": outcome["misalignment_deg"],
         "failure": "" if picked else outcome["failure"],
@@ -179,13 +225,14 @@ def _trial(
     for key, value in per_trial.items():
         trace[key] = value
     summary = {
-        **fields,
+        **log.fields,
         **truth,
         **per_trial,
         "picked": ";".join(picked),
         "corrections": outcome["corrections"],
         "contact": outcome["contact"],
-        "duration_s": round(duration, 6),
+        "duration_s": duration,
+        **{key: outcome[key] for key in ADAPTIVE_KEYS},
     }
     return trace, summary
 
@@ -203,9 +250,23 @@ def pick(effector, protocol, calibration, grasp, approach, client, target, log=N
 
     Returns ``misalignment_deg`` (face to the target's face at switch-on), ``failure`` (the
     first stage that failed, :data:`FAILURES`, for a trial that picks nothing),
-    ``corrections`` and ``contact``.
+    ``corrections``, ``contact`` and the adaptive controller's :data:`ADAPTIVE_KEYS` (None,
+    and ``n_sheds`` 0 and ``current`` 1, under olg and rg). Under ``arg`` the target's type is
+    ``log.fields["instrument"]`` when the log has one (:mod:`rsn.grasp.adaptive`).
     """
     log = Logger(effector, calibration, {"protocol": protocol}) if log is None else log
+    lifted = approach_and_lift(
+        effector, protocol, calibration, grasp, approach, client, target, log
+    )
+    return finish(effector, protocol, calibration, grasp, client, target, log, lifted)
+
+
+def approach_and_lift(effector, protocol, calibration, grasp, approach, client, target, log):
+    """Steps 3-4 up to the top of the lift (module doc): approach, switch on, lift.
+
+    Returns what :func:`finish` needs: ``misalignment_deg``, ``corrections``, ``contact``,
+    ``under``, ``moved``, ``held_early``, ``held_top`` and ``lift`` (the wrist's top, (3,)).
+    """
     control = grasp["control"]
     gains = Gains.from_config(control)
     rotation, aim = approach.rotation, approach.aim
@@ -260,6 +321,27 @@ def pick(effector, protocol, calibration, grasp, approach, client, target, log=N
     held_early = _held(client, effector, target)
     travel(effector, log, "lift", lift, effector.rotation.copy(), control["lift_s"])
     held_top = _held(client, effector, target)
+    return {
+        "misalignment_deg": misalignment,
+        "corrections": corrections,
+        "contact": contact,
+        "under": under,
+        "moved": moved,
+        "held_early": held_early,
+        "held_top": held_top,
+        "lift": lift,
+    }
+
+
+def finish(effector, protocol, calibration, grasp, client, target, log, lifted) -> dict:
+    """From the top of the lift: (arg: shed), transfer, release; the outcome (:func:`pick`)."""
+    control = grasp["control"]
+    adaptive = {"sensed_g": None, "held_g": None, "one_g": None, "n_sheds": 0, "current": 1.0}
+    if protocol == "arg":
+        settings = AdaptiveParams.from_config(grasp["adaptive"])
+        report = shed(effector, log, calibration, settings, instrument=log.fields.get("instrument"))
+        adaptive = {key: report[key] for key in ADAPTIVE_KEYS}
+    lift = lifted["lift"]
     above_pad = np.array([PAD_CENTRE[0], PAD_CENTRE[1], max(lift[2], 0.08)])
     travel(effector, log, "transfer", above_pad, VERTICAL, control["transfer_s"])
     low = np.array([PAD_CENTRE[0], PAD_CENTRE[1], control["release_height_mm"] / 1000])
@@ -267,19 +349,20 @@ def pick(effector, protocol, calibration, grasp, approach, client, target, log=N
     effector.magnet_on = False
     hold(effector, log, "release", 0.3)
     log.flush("release")
-    if moved > KNOCKED_MM / 1000 and not held_early:
+    if lifted["moved"] > KNOCKED_MM / 1000 and not lifted["held_early"]:
         failure = "knocked_off"
-    elif not under:
+    elif not lifted["under"]:
         failure = "no_contact"
-    elif not held_early:
+    elif not lifted["held_early"]:
         failure = "weak_hold"
-    elif not held_top:
+    elif not lifted["held_top"]:
         failure = "lost_in_lift"
     else:
         failure = "lost_in_transfer"
     return {
-        "misalignment_deg": misalignment,
+        "misalignment_deg": lifted["misalignment_deg"],
         "failure": failure,
-        "corrections": corrections,
-        "contact": contact,
+        "corrections": lifted["corrections"],
+        "contact": lifted["contact"],
+        **adaptive,
     }

@@ -310,10 +310,19 @@ class EndEffector:
         centre, _ = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
         force, moment = np.zeros(3), np.zeros(3)
         for c in pb.getContactPoints(bodyA=self.body, physicsClientId=self.client):
+            if c[2] in self.magnet.held:  # carried rigidly: its load comes through the magnet
+                continue
             f = c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
             force += f
             moment += np.cross(np.asarray(c[5]) - centre, f)
         return force, moment
+
+    def _react(self, force: np.ndarray, moment: np.ndarray) -> None:
+        # The magnet's reaction (its pulls, the held parts' weight) acts on the disc: unlike
+        # gravity and contacts, pybullet does not apply it by itself.
+        centre, _ = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        pb.applyExternalForce(self.body, -1, force.tolist(), centre, pb.WORLD_FRAME, self.client)
+        pb.applyExternalTorque(self.body, -1, moment.tolist(), pb.WORLD_FRAME, self.client)
 
     def step(self, steps: int) -> np.ndarray:
         """Advance `steps` physics steps at the current wrist pose; mean sensor loads ``(4,)``."""
@@ -323,6 +332,7 @@ class EndEffector:
             if self.magnet_on:
                 pull, pull_moment = self._pull(recast=k % MAGNET_EVERY == 0)
                 force, moment = force + pull, moment + pull_moment
+                self._react(pull, pull_moment)
             self._mount((force, moment))
             self.magnet.carry()
             pb.stepSimulation(physicsClientId=self.client)

@@ -7,11 +7,12 @@ sensor sample, rows in time order. Columns (all required; extra columns are kept
 column         type    meaning
 ============== ======= ===============================================================
 trial          str     trial id, the same on every row (the file stem)
-protocol       str     ``rg`` (reactive) or ``olg`` (open loop)
+protocol       str     ``rg`` (reactive), ``olg`` (open loop) or ``arg`` (adaptive)
 instrument     str     target type: retractor, scalpel, babcock, scissors, hemostat
 pose           str     pose estimate's call: ``flat`` or ``standing``
 time_s         float   seconds since the trial's start, strictly increasing
-phase          str     settle, move, approach, contact, correct, grasp, lift, transfer, release
+phase          str     settle, move, approach, contact, correct, grasp, lift, shed, transfer,
+                       release
 raw_up ...     float   raw sensor readings ``raw_up, raw_down, raw_left, raw_right`` (sensor units)
 f_up ...       float   eq. 6 normalised readings ``f_up, f_down, f_left, f_right``, in [0, 1]
 theta_deg      float   angle between the force-plane normal and the wrist's z axis, degrees
@@ -64,7 +65,7 @@ COLUMNS = (
 )
 NUMERIC = ("time_s", *RAW, *NORMALISED, "theta_deg", "n_picked")
 TRIAL_COLUMNS = ("study", "scene", "batch", "added_angle_deg", "misalignment_deg", "failure")
-PROTOCOLS = ("olg", "rg")
+PROTOCOLS = ("olg", "rg", "arg")
 
 
 def validate(trace: pd.DataFrame, source: str | os.PathLike) -> pd.DataFrame:

@@ -437,6 +437,7 @@ stages:
       - stages/grasp_simulate.py
       - src/rsn/grasp/simulate.py
       - src/rsn/grasp/protocol.py
+      - src/rsn/grasp/adaptive.py
       - src/rsn/grasp/sigma.py
       - src/rsn/grasp/calibration.py
       - src/rsn/grasp/camera.py
@@ -465,6 +466,7 @@ stages:
       - grasp.pose
       - grasp.noise
       - grasp.control
+      - grasp.adaptive
     outs:
       - ${paths.grasp_traces}
       - ${paths.grasp_trials}

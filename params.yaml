@@ -232,6 +232,8 @@ grasp:
     level_s: 0.3
     sense_s: 0.15
     window_reads: 6
+    settle_reads: 6
+    start_current: 0.7
     current_step: 0.05
     min_current: 0.15
     clear_s: 0.15

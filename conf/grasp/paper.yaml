@@ -80,15 +80,19 @@ rig:
 # The adaptive protocol arg (rsn.grasp.adaptive): at the top of RG's lift, turn the face down
 # over level_s, sense the held load over sense_s (the mean of the last window_reads guard
 # reads); if it exceeds one instrument of the target's type by margin_g (half the lightest,
-# the scalpel), lower the current share by current_step, sensing window_reads guard reads
-# after each step, until it does not, or to
-# min_current (the least current that still holds a scalpel seated on half the face);
-# wait clear_s for what let go to fall out of reach, then back to full current. masses_g:
-# the per-type catalogue masses the robot knows from the recognised type (rsn.grasp.instruments).
+# the scalpel), set the current share to start_current (an extra that lets go above it pulls
+# less than twice its weight at full current), then lower it by current_step, sensing
+# window_reads reads after settle_reads reads (the disc's recoil when a part lets go) at each
+# step, until the load is one instrument's or the current is min_current (a scalpel seated
+# on the whole face still holds there); wait clear_s for what let go to fall out of reach,
+# then back to full current. masses_g: the per-type catalogue masses the robot knows from the
+# recognised type (rsn.grasp.instruments).
 adaptive:
   level_s: 0.3
   sense_s: 0.15
   window_reads: 6
+  settle_reads: 6
+  start_current: 0.7
   current_step: 0.05
   min_current: 0.15
   clear_s: 0.15

@@ -10,7 +10,8 @@ still holds. The state machine (every threshold in ``cfg.grasp.adaptive``)::
     LIFTED --level_s--> LEVEL: turn the face down (the frame the empty reading was taken in)
     LEVEL --sense_s--> SENSE: held load W = mean over the last window_reads guard reads
     SENSE: W <= one + margin ------------------------------------------> TRANSFER
-    SENSE: W >  one + margin --> SHED: current -= current_step, W over window_reads reads
+    SENSE: W >  one + margin --> SHED: current = start_current, then -= current_step;
+          after each step W over window_reads reads once settle_reads reads have passed
     SHED: W <= one + margin, or current == min_current ------clear_s--> RESTORE
     RESTORE: current = 1 (full hold for the transfer's accelerations) ----> TRANSFER
 
@@ -54,6 +55,8 @@ class AdaptiveParams:
     level_s: float
     sense_s: float
     window_reads: int
+    settle_reads: int
+    start_current: float
     current_step: float
     min_current: float
     clear_s: float
@@ -65,6 +68,7 @@ class AdaptiveParams:
         """Build from the ``grasp.adaptive`` mapping; raise ValueError on a bad setting."""
         values = {k: float(cfg[k]) for k in cls.__dataclass_fields__ if k != "masses_g"}
         values["window_reads"] = int(cfg["window_reads"])
+        values["settle_reads"] = int(cfg["settle_reads"])
         masses = {str(name): float(mass) for name, mass in cfg["masses_g"].items()}
         if not 0.0 < values["min_current"] <= 1.0:
             raise ValueError(
@@ -141,10 +145,12 @@ def shed(
     sensed, moment = sense(int(round(settings.sense_s * params.guard_hz)))
     one = settings.one_instrument(instrument, sensed)
     limit, held, level, drops, current = one + settings.margin_g, sensed, sensed, 0, 1.0
+    step_to = min(settings.start_current, 1.0)
     while held > limit and current > settings.min_current:
-        current = max(settings.min_current, current - settings.current_step)
+        current = max(settings.min_current, step_to)
+        step_to = current - settings.current_step
         effector.magnet.current = current
-        held, _ = sense(settings.window_reads)
+        held, _ = sense(settings.settle_reads + settings.window_reads)
         if held < level - settings.margin_g:
             drops, level = drops + 1, held
     if current < 1.0:

@@ -1,4 +1,9 @@
-"""RG against OLG on paired scenes: rates, differences, McNemar, the t-test, batch spread.
+"""Two protocols on paired scenes: rates, differences, McNemar, the t-test, batch spread.
+
+The pair compared is ``protocols = (first, second)``: RG against OLG (the paper's, the
+default) or RG against ARG (the adaptive controller: does RG lift several instruments more
+often, and succeed more often, than ARG?). Keys below are written for ``("rg", "olg")``;
+for another pair they read ``<first>_minus_<second>``.
 
 A pair is one scene (study, instrument, added angle, scene id) run under both protocols with
 the same pose noise (:data:`rsn.grasp.outcomes.PAIR_KEY`); trials without a partner are left
@@ -28,7 +33,11 @@ PROTOCOLS = ("rg", "olg")
 
 
 def paired_comparison(
-    rows: pd.DataFrame, *, confidence: float = 0.95, light_instrument: str = "scalpel"
+    rows: pd.DataFrame,
+    *,
+    confidence: float = 0.95,
+    light_instrument: str = "scalpel",
+    protocols: tuple[str, str] = PROTOCOLS,
 ) -> tuple[dict, dict]:
     """The headline comparison of RG and OLG on the paired scenes of `rows`, and its detail.
 
@@ -40,6 +49,8 @@ def paired_comparison(
         Coverage of every interval.
     light_instrument : str, keyword-only
         The type whose share of the false alarms is reported.
+    protocols : (str, str), keyword-only
+        The pair compared, first against second (module docstring).
 
     Returns
     -------
@@ -49,12 +60,14 @@ def paired_comparison(
     detail : dict
         ``unpaired``, ``per_instrument`` and ``per_batch`` rates.
     """
-    pairs, unpaired = _pairs(rows)
+    first, second = protocols
+    rows = rows[rows["protocol"].isin(protocols)]
+    pairs, unpaired = _pairs(rows, protocols)
     paired = rows[rows.set_index(list(PAIR_KEY)).index.isin(pairs.index)]
-    by_protocol = {p: paired[paired["protocol"] == p] for p in PROTOCOLS}
-    success = _paired_outcome(pairs, "success", confidence=confidence)
+    by_protocol = {p: paired[paired["protocol"] == p] for p in protocols}
+    success = _paired_outcome(pairs, "success", protocols, confidence=confidence)
     per_type = {
-        instrument: {p: float(group[f"success_{p}"].mean()) for p in PROTOCOLS}
+        instrument: {p: float(group[f"success_{p}"].mean()) for p in protocols}
         for instrument, group in pairs.groupby(level="instrument", sort=True)
     }
     headline = {
@@ -62,19 +75,19 @@ def paired_comparison(
         "success": {k: v for k, v in success.items() if k != "mcnemar_p"},
         "mcnemar_p": success["mcnemar_p"],
         "t_test_p": per_type_t_test(
-            [v["rg"] for v in per_type.values()], [v["olg"] for v in per_type.values()]
+            [v[first] for v in per_type.values()], [v[second] for v in per_type.values()]
         ),
         "false_alarms": _false_alarms(
-            pairs, paired, confidence=confidence, light_instrument=light_instrument
+            pairs, paired, protocols, confidence=confidence, light_instrument=light_instrument
         ),
-        "misalignment_deg": {p: misalignment(by_protocol[p]) for p in PROTOCOLS},
-        "failures": {p: failure_counts(by_protocol[p]) for p in PROTOCOLS},
+        "misalignment_deg": {p: misalignment(by_protocol[p]) for p in protocols},
+        "failures": {p: failure_counts(by_protocol[p]) for p in protocols},
     }
     per_batch = [
-        {"batch": int(batch), **_batch_rates(group)}
+        {"batch": int(batch), **_batch_rates(group, protocols)}
         for batch, group in pairs.groupby("batch", sort=True)
     ]
-    headline["batch_spread"] = _spread(per_batch)
+    headline["batch_spread"] = _spread(per_batch, protocols)
     detail = {"unpaired": unpaired, "per_instrument": per_type, "per_batch": per_batch}
     return headline, detail
 
@@ -104,20 +117,22 @@ def sensitivity_curve(rows: pd.DataFrame, *, confidence: float = 0.95) -> list[d
         rg: {count, rate, ci}, olg: {...}, rg_minus_olg, rg_minus_olg_ci, mcnemar_p}``.
     """
     curve = []
+    rows = rows[rows["protocol"].isin(PROTOCOLS)]
     for angle, group in rows.groupby("added_angle_deg", sort=True):
-        pairs, _ = _pairs(group)
+        pairs, _ = _pairs(group, PROTOCOLS)
         curve.append(
             {
                 "added_angle_deg": float(angle),
                 "n_per_protocol": len(pairs),
-                **_paired_outcome(pairs, "success", confidence=confidence),
+                **_paired_outcome(pairs, "success", PROTOCOLS, confidence=confidence),
             }
         )
     return curve
 
 
-def _paired_outcome(pairs: pd.DataFrame, outcome: str, *, confidence: float) -> dict:
-    rg, olg = pairs[f"{outcome}_rg"].to_numpy(bool), pairs[f"{outcome}_olg"].to_numpy(bool)
+def _paired_outcome(pairs: pd.DataFrame, outcome: str, protocols, *, confidence: float) -> dict:
+    first, second = protocols
+    rg, olg = (pairs[f"{outcome}_{p}"].to_numpy(bool) for p in protocols)
     n = len(pairs)
     table = np.array(
         [[np.sum(rg & olg), np.sum(rg & ~olg)], [np.sum(~rg & olg), np.sum(~rg & ~olg)]]
@@ -130,10 +145,10 @@ def _paired_outcome(pairs: pd.DataFrame, outcome: str, *, confidence: float) -> 
                 "rate": float(hits.mean()) if n else None,
                 "ci": interval(int(hits.sum()), n, confidence=confidence),
             }
-            for protocol, hits in (("rg", rg), ("olg", olg))
+            for protocol, hits in ((first, rg), (second, olg))
         },
-        "rg_minus_olg": float(rg.mean() - olg.mean()) if n else None,
-        "rg_minus_olg_ci": None
+        f"{first}_minus_{second}": float(rg.mean() - olg.mean()) if n else None,
+        f"{first}_minus_{second}_ci": None
         if difference is None
         else {"low": difference[0], "high": difference[1]},
         "mcnemar_p": mcnemar_p(int(table[0, 1]), int(table[1, 0])) if n else None,
@@ -141,11 +156,12 @@ def _paired_outcome(pairs: pd.DataFrame, outcome: str, *, confidence: float) -> 
 
 
 def _false_alarms(
-    pairs: pd.DataFrame, paired: pd.DataFrame, *, confidence: float, light_instrument: str
+    pairs: pd.DataFrame, paired: pd.DataFrame, protocols, *, confidence: float, light_instrument
 ) -> dict:
-    per_trial = _paired_outcome(pairs, "false_alarm", confidence=confidence)
+    per_trial = _paired_outcome(pairs, "false_alarm", protocols, confidence=confidence)
+    difference = "{}_minus_{}".format(*protocols)
     block = {}
-    for protocol in PROTOCOLS:
+    for protocol in protocols:
         count = per_trial[protocol]["count"]
         successes = int(pairs[f"success_{protocol}"].sum())
         block[protocol] = {
@@ -159,8 +175,8 @@ def _false_alarms(
     light = int((alarms["instrument"] == light_instrument).sum())
     return {
         **block,
-        "rg_minus_olg": per_trial["rg_minus_olg"],
-        "rg_minus_olg_ci": per_trial["rg_minus_olg_ci"],
+        difference: per_trial[difference],
+        f"{difference}_ci": per_trial[f"{difference}_ci"],
         "mcnemar_p": per_trial["mcnemar_p"],
         "total": len(alarms),
         "light_instrument": light_instrument,
@@ -169,7 +185,7 @@ def _false_alarms(
     }
 
 
-def _pairs(rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
+def _pairs(rows: pd.DataFrame, protocols) -> tuple[pd.DataFrame, int]:
     # One row per scene with both protocols: success_*, false_alarm_* and the scene's batch.
     wide = rows.pivot_table(
         index=list(PAIR_KEY),
@@ -178,32 +194,39 @@ def _pairs(rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
         aggfunc="first",
     )
     wide.columns = [f"{value}_{protocol}" for value, protocol in wide.columns]
-    for column in (f"{v}_{p}" for v in ("success", "false_alarm", "batch") for p in PROTOCOLS):
+    for column in (f"{v}_{p}" for v in ("success", "false_alarm", "batch") for p in protocols):
         if column not in wide:
             wide[column] = np.nan
-    complete = wide[[f"success_{p}" for p in PROTOCOLS]].notna().all(axis=1)
+    complete = wide[[f"success_{p}" for p in protocols]].notna().all(axis=1)
     pairs = wide[complete].copy()
     for column in ("success", "false_alarm"):
-        for protocol in PROTOCOLS:
+        for protocol in protocols:
             pairs[f"{column}_{protocol}"] = pairs[f"{column}_{protocol}"].astype(bool)
-    pairs["batch"] = pairs["batch_rg"].astype(int)
+    pairs["batch"] = pairs[f"batch_{protocols[0]}"].astype(int)
     unpaired = int((~complete).sum())
     return pairs, unpaired
 
 
-def _batch_rates(pairs: pd.DataFrame) -> dict:
-    rg, olg = float(pairs["success_rg"].mean()), float(pairs["success_olg"].mean())
-    return {"pairs": len(pairs), "rg": rg, "olg": olg, "rg_minus_olg": rg - olg}
+def _batch_rates(pairs: pd.DataFrame, protocols) -> dict:
+    first, second = (float(pairs[f"success_{p}"].mean()) for p in protocols)
+    difference = "{}_minus_{}".format(*protocols)
+    return {
+        "pairs": len(pairs),
+        protocols[0]: first,
+        protocols[1]: second,
+        difference: first - second,
+    }
 
 
-def _spread(per_batch: list[dict]) -> dict:
-    differences = np.array([batch["rg_minus_olg"] for batch in per_batch])
+def _spread(per_batch: list[dict], protocols) -> dict:
+    name = "{}_minus_{}".format(*protocols)
+    differences = np.array([batch[name] for batch in per_batch])
     if not len(differences):
         return {"batches": 0}
     return {
         "batches": len(per_batch),
-        "rg_minus_olg_min": float(differences.min()),
-        "rg_minus_olg_max": float(differences.max()),
-        "rg_minus_olg_range": float(np.ptp(differences)),
-        "rg_minus_olg_std": float(np.std(differences, ddof=1)) if len(differences) > 1 else None,
+        f"{name}_min": float(differences.min()),
+        f"{name}_max": float(differences.max()),
+        f"{name}_range": float(np.ptp(differences)),
+        f"{name}_std": float(np.std(differences, ddof=1)) if len(differences) > 1 else None,
     }

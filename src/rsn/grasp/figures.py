@@ -17,6 +17,8 @@ from rsn.grasp.traces import NORMALISED
 
 SENSOR_COLOURS = ("tab:red", "tab:blue", "tab:green", "tab:orange")
 PROTOCOL_STYLE = {"rg": ("RG", "tab:blue"), "olg": ("OLG", "tab:gray")}
+# Figure 13 also shows the adaptive controller (rsn.grasp.adaptive) when the run has it.
+SUCCESS_STYLE = {**PROTOCOL_STYLE, "arg": ("ARG", "tab:green")}
 
 
 def pose_figure(
@@ -106,7 +108,7 @@ def trace_figure(path: str | os.PathLike, trace: pd.DataFrame, peaks: np.ndarray
 
 def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> None:
     """Figure 13: per-instrument success (bars, Wilson 95 % intervals) and false alarms per
-    success (dots), RG against OLG, one panel per study.
+    success (dots), RG against OLG (and the adaptive ARG where it ran), one panel per study.
 
     Parameters
     ----------
@@ -121,15 +123,16 @@ def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> Non
         present = set(rows["instrument"])
         instruments = [t for t in TYPES if t in present] + sorted(present - set(TYPES))
         x = np.arange(len(instruments))
-        for offset, (protocol, (name, colour)) in zip(
-            (-0.2, 0.2), PROTOCOL_STYLE.items(), strict=True
-        ):
+        styles = {p: style for p, style in SUCCESS_STYLE.items() if p in set(rows["protocol"])}
+        width = 0.8 / max(1, len(styles))
+        offsets = (np.arange(len(styles)) - (len(styles) - 1) / 2) * width
+        for offset, (protocol, (name, colour)) in zip(offsets, styles.items(), strict=True):
             block = rows[rows["protocol"] == protocol].set_index("instrument").reindex(instruments)
             if block["success_rate"].isna().all():
                 continue
             rate = block["success_rate"].to_numpy(float)
             errors = [rate - block["success_low"], block["success_high"] - rate]
-            axis.bar(x + offset, rate, width=0.38, color=colour, label=f"{name} success")
+            axis.bar(x + offset, rate, width=width * 0.95, color=colour, label=f"{name} success")
             axis.errorbar(x + offset, rate, yerr=errors, fmt="none", ecolor="black", capsize=3)
             axis.plot(
                 x + offset,
@@ -145,7 +148,10 @@ def success_figure(path: str | os.PathLike, per_instrument: pd.DataFrame) -> Non
         axis.set_ylabel("rate")
         axis.set_title(f"{study} study (up to {trials} picks per type and protocol)", fontsize=10)
         axis.legend(fontsize=8, loc="upper center", ncol=3)
-    figure.suptitle("Picking success, reactive (RG) vs open-loop (OLG) grasping", fontsize=10)
+    names = ", ".join(
+        f"{SUCCESS_STYLE[p][0]}" for p in SUCCESS_STYLE if p in set(per_instrument["protocol"])
+    )
+    figure.suptitle(f"Picking success per instrument: {names}", fontsize=10)
     save_figure(figure, path)
 
 

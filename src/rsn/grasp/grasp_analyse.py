@@ -10,12 +10,15 @@ and its validation accuracy are copied from ``paths.grasp_sigma`` when that exis
 
 Outputs, ``paths.grasp_metrics`` (headline-sized)::
 
-    {"rg" | "olg": protocol_summary of the paper study (rsn.grasp.summary),
+    {"rg" | "olg" | "arg": protocol_summary of the paper study (rsn.grasp.summary),
      "p_value": the paper's per-type paired one-tailed t-test, "rg_minus_olg" (and its
      "_ci"), "mcnemar_p": the paired difference in success and the exact one-sided McNemar
      test on the paper study's paired scenes, "false_alarm_share": the light instrument's
      share of its false alarms, "powered": paired_comparison of the powered study
-     (rsn.grasp.comparison) or None, "sensitivity": [sensitivity_curve levels],
+     (rsn.grasp.comparison) or None, "powered_protocols": {protocol: protocol_summary of the
+     powered study}, "powered_arg": paired_comparison of RG against the adaptive ARG in the
+     powered study (McNemar on double picks and on success) or None,
+     "sensitivity": [sensitivity_curve levels],
      "sensing": sensing_errors headline or None, "source", "paper", "figure8_trial", ...}
 
 ``paths.grasp_reports/details.json`` (per batch, per type, per surface),
@@ -68,11 +71,20 @@ def run(cfg: DictConfig) -> dict:
     if "paper" not in studies:
         raise ValueError(f"{folder}: no trace of study 'paper' (the paper-protocol row)")
     metrics, details = _paper_row(studies["paper"], confidence=confidence, light=light)
-    metrics["powered"] = None
+    metrics["powered"] = metrics["powered_arg"] = None
     if "powered" in studies:
+        powered = studies["powered"]
         metrics["powered"], details["powered"] = paired_comparison(
-            studies["powered"], confidence=confidence, light_instrument=light
+            powered, confidence=confidence, light_instrument=light
         )
+        metrics["powered_protocols"] = {
+            protocol: protocol_summary(rows, confidence=confidence)
+            for protocol, rows in powered.groupby("protocol", sort=True)
+        }
+        if "arg" in set(powered["protocol"]):
+            metrics["powered_arg"], details["powered_arg"] = paired_comparison(
+                powered, confidence=confidence, light_instrument=light, protocols=("rg", "arg")
+            )
     metrics["sensitivity"] = sensitivity_curve(
         studies.get("sensitivity", outcomes.iloc[:0]), confidence=confidence
     )

@@ -122,6 +122,7 @@ class Magnet:
     load). The load is its weight, its inertia with the disc's acceleration and the contact
     forces of the steel it touches. Parts across a gap are pulled by at most what closes
     half the gap in one step (a 15 g part under 5 N would jump a 0.2 mm gap many times over).
+    The disc carries each held part's load (:meth:`apply`), so the sensors weigh what hangs.
 
     Parameters
     ----------
@@ -143,6 +144,7 @@ class Magnet:
         self.flux: dict[int, float] = {}
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
+        self._loads: dict[int, np.ndarray] = {}
         self._velocity = np.zeros(3)
 
     @property
@@ -165,7 +167,7 @@ class Magnet:
 
     def release(self) -> None:
         """Switch off: let go of every held part."""
-        self.held, self.flux = {}, {}
+        self.held, self.flux, self._loads = {}, {}, {}
 
     def update(self, hits, axis: np.ndarray, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
@@ -177,6 +179,7 @@ class Magnet:
         acceleration, self._velocity = (velocity - self._velocity) / time_step, velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         inverse = pb.invertTransform(*disc_pose)
+        self._loads = {}
         for body, (_, pull) in list(self.held.items()):
             load = self.mass(body) * (np.array([0.0, 0.0, -GRAVITY]) - acceleration)
             for contact in pb.getContactPoints(bodyA=body, physicsClientId=self.client):
@@ -187,6 +190,8 @@ class Magnet:
             pull = pull * self._scale
             if normal > pull or shear > self.params.friction * pull:
                 del self.held[body]
+            else:
+                self._loads[body] = load
         seated = np.unique(hits.bodies[hits.gaps <= self.SEATED_GAP])
         for body in seated.tolist():
             if body in self.steel and body not in self.held:
@@ -216,7 +221,10 @@ class Magnet:
                 reaction -= force
                 moment += np.cross(hits.points[k] - centre, -force)
         for body in self.held:
-            reaction += np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
+            # What the part asks of the magnet (its weight, inertia and the contacts of what
+            # rests on it or presses it) the magnet passes on to the disc.
+            weight = np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
+            reaction += self._loads.get(body, weight)
         self._propagate()
         return reaction, moment
 

@@ -59,8 +59,8 @@ def trial_outcomes(
     -------
     pandas.DataFrame
         Columns ``trial, protocol, instrument, pose, pose_class, n_picked, success,
-        false_alarm, study, scene, batch, added_angle_deg, misalignment_deg, failure``; one row
-        per trace, in the order given.
+        false_alarm, study, scene, batch, added_angle_deg, misalignment_deg, failure,
+        duration_s`` (the last sample's time); one row per trace, in the order given.
 
     Raises
     ------
@@ -133,6 +133,7 @@ def _row(trace: pd.DataFrame, source: str) -> dict:
         raise ValueError(f"{source}: misalignment_deg must be >= 0, got {misalignment}")
     row["misalignment_deg"] = np.nan if misalignment is None else misalignment
     row["failure"] = _failure(trace, row["success"], source)
+    row["duration_s"] = float(trace["time_s"].to_numpy()[-1])  # seconds since the trial's start
     row["source"] = source
     return row
 

@@ -9,6 +9,7 @@
 * :func:`paired_difference_interval`: Newcombe's interval for the difference of two paired
   rates (Newcombe 1998, *Statistics in Medicine* 17:2635, method 10: the two Wilson intervals
   combined with the phi correlation of the paired table).
+* :func:`mean_interval`: the t interval of a mean (time per pick).
 * :func:`per_type_t_test`: the paper's paired one-tailed t-test over the per-instrument-type
   success rates ("Reactive Grasping Experiment": p = 0.029), with a defined p when the
   per-type differences have no spread.
@@ -111,6 +112,22 @@ def paired_difference_interval(
         max(-1.0, difference - math.sqrt(max(below, 0.0))),
         min(1.0, difference + math.sqrt(max(above, 0.0))),
     )
+
+
+def mean_interval(values: Sequence[float], *, confidence: float = 0.95) -> dict | None:
+    """Mean of `values` with its two-sided t interval: ``{"mean", "low", "high", "n"}``.
+
+    None without values; the interval collapses to the mean with one value or no spread.
+    """
+    _check_confidence(confidence)
+    values = np.asarray(values, float)
+    if not len(values):
+        return None
+    mean = float(values.mean())
+    half = 0.0
+    if len(values) > 1:
+        half = float(stats.t.ppf(0.5 + confidence / 2, len(values) - 1) * stats.sem(values))
+    return {"mean": mean, "low": mean - half, "high": mean + half, "n": len(values)}
 
 
 def per_type_t_test(first: Sequence[float], second: Sequence[float]) -> float | None:

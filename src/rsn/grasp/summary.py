@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from rsn.grasp.outcomes import FAILURES, UNRECORDED
-from rsn.grasp.statistics import wilson_interval
+from rsn.grasp.statistics import mean_interval, wilson_interval
 
 
 def protocol_summary(rows: pd.DataFrame, *, confidence: float = 0.95) -> dict:
@@ -32,10 +32,13 @@ def protocol_summary(rows: pd.DataFrame, *, confidence: float = 0.95) -> dict:
     dict
         ``trials, successes, false_alarms, success_rate, success_ci, false_alarm_rate,
         false_alarm_ci, false_alarms_per_trial, false_alarms_per_trial_ci, misalignment_deg,
-        failures, per_instrument`` (``{type: rates without intervals}``).
+        failures, time_per_pick_s`` (simulated seconds from the trace's start to its last
+        sample: mean and t interval) and ``per_instrument`` (``{type: rates without
+        intervals}``).
     """
     return {
         **rates(rows, confidence=confidence),
+        "time_per_pick_s": mean_interval(rows["duration_s"], confidence=confidence),
         "misalignment_deg": misalignment(rows),
         "failures": failure_counts(rows),
         # Per type, the counts and rates only: their intervals are in per_instrument.csv

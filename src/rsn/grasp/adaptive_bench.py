@@ -1,0 +1,127 @@
+"""The adaptive controller's bench: known loads under the magnet, RG against ARG.
+
+Each case lays a target flat at the tray's centre and, optionally, a neighbour flat beside it
+(its near edge `offset_mm` from the target's axis, so that it lies partly under the magnet's
+20 mm face), aims the approach straight down at the target's longest box and picks under RG
+and under ARG from the same start. The bench, unlike the robot, reads the simulator's truth:
+the bodies the magnet holds at the top of the lift and their masses.
+
+* Positive control: a neighbour under the face's edge is lifted with the target (RG's false
+  alarm); ARG must end with one instrument on the pad.
+* Sensing error: ARG's first held-load reading (:func:`rsn.grasp.adaptive.held_load`, face
+  down at the top of the lift) against the true mass held then, over the cases' loads.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import pybullet as pb
+
+from rsn.grasp.calibration import VERTICAL
+from rsn.grasp.camera import Approach
+from rsn.grasp.control import Logger
+from rsn.grasp.instruments import SHAPES
+from rsn.grasp.protocol import PARK, approach_and_lift, finish
+from rsn.grasp.rig import EndEffector, RigParams, new_world
+from rsn.grasp.scene import Layout, Placement, build_world, on_pad
+from rsn.seeding import rng
+
+
+@dataclass(frozen=True)
+class BenchCase:
+    """A target type and an optional neighbour beside it (its near edge off the axis, mm)."""
+
+    target: str
+    neighbour: str | None = None
+    offset_mm: float = 6.0
+
+    @property
+    def name(self) -> str:
+        """``target`` or ``target+neighbour@offset``."""
+        if self.neighbour is None:
+            return self.target
+        return f"{self.target}+{self.neighbour}@{self.offset_mm:g}"
+
+
+CASES: tuple[BenchCase, ...] = (
+    *(BenchCase(name) for name in SHAPES),
+    BenchCase("scalpel", "scalpel", 6.0),
+    BenchCase("scalpel", "scalpel", 7.0),
+    BenchCase("hemostat", "scalpel", 6.0),
+    BenchCase("babcock", "scalpel", 6.0),
+    BenchCase("scissors", "scalpel", 8.0),
+    BenchCase("retractor", "scalpel", 8.0),
+)
+
+
+def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains) -> dict:
+    """Pick `case` under `protocol`; the truth at the top of the lift and the outcome.
+
+    Returns
+    -------
+    dict
+        ``case, protocol, true_held_g, true_held_count, n_picked`` and the adaptive keys of
+        :func:`rsn.grasp.protocol.pick` (``sensed_g`` etc.; None under RG).
+    """
+    target = SHAPES[case.target]
+    x, y, _, width = max(target.boxes, key=lambda box: box[2])
+    placements = [
+        Placement(case.target, (0.0, 0.0, target.thickness / 2 + 0.0002), (0, 0, 0, 1), 0)
+    ]
+    if case.neighbour is not None:
+        other = SHAPES[case.neighbour]
+        across = case.offset_mm / 1000 + other.width / 2
+        z = other.thickness / 2 + 0.0002
+        placements.append(Placement(case.neighbour, (x, y + across, z), (0, 0, 0, 1), 0))
+    layout = Layout(placements, 0, 0, False)
+    approach = Approach(
+        aim=np.array([x, y, target.thickness]),
+        rotation=VERTICAL,
+        pose=None,
+        standing=False,
+        estimated_normal=np.array([0.0, 0.0, 1.0]),
+    )
+    params = RigParams.from_config(grasp["rig"])
+    client = new_world(params)
+    try:
+        bodies, _ = build_world(client, layout)
+        for _ in range(40):
+            pb.stepSimulation(physicsClientId=client)
+        steel = {b: SHAPES[p.name].thickness for b, p in zip(bodies, placements, strict=True)}
+        noise = rng(0, "grasp", "adaptive-bench", case.name)
+        effector = EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
+        log = Logger(effector, calibration, {"protocol": protocol, "instrument": case.target})
+        lifted = approach_and_lift(
+            effector, protocol, calibration, grasp, approach, client, bodies[0], log
+        )
+        held = list(effector.magnet.held)
+        truth = 1000 * sum(effector.magnet.mass(body) for body in held)
+        outcome = finish(effector, protocol, calibration, grasp, client, bodies[0], log, lifted)
+        picked = len(on_pad(client, bodies))
+    finally:
+        pb.disconnect(client)
+    return {
+        "case": case.name,
+        "protocol": protocol,
+        "true_held_g": truth,
+        "true_held_count": len(held),
+        "n_picked": picked,
+        **{k: outcome[k] for k in ("sensed_g", "held_g", "one_g", "n_sheds", "current")},
+    }
+
+
+def adaptive_bench(grasp: dict, calibration, gains, cases=CASES) -> pd.DataFrame:
+    """Every case under RG and ARG: one row each (:func:`bench_trial`), plus ``error_g``
+    (ARG's sensed minus true held mass)."""
+    rows = pd.DataFrame(
+        [
+            bench_trial(case, protocol, grasp, calibration, gains)
+            for case in cases
+            for protocol in ("rg", "arg")
+        ]
+    )
+    rows["error_g"] = rows["sensed_g"].astype(float) - rows["true_held_g"]
+    return rows

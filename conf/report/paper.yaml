@@ -96,6 +96,19 @@ experiments:
       - {label: "powered: RG misalignment at switch-on, p90 (deg)", paper: null, key: powered.misalignment_deg.rg.p90}
       - {label: "powered: OLG misalignment at switch-on, median (deg)", paper: null, key: powered.misalignment_deg.olg.median}
       - {label: "powered: OLG misalignment at switch-on, p90 (deg)", paper: null, key: powered.misalignment_deg.olg.p90}
+      - {label: "beyond the paper, powered: ARG (adaptive current) pick success rate", paper: null, key: powered_arg.success.arg.rate}
+      - {label: "powered: ARG pick success, 95% interval low", paper: null, key: powered_arg.success.arg.ci.low}
+      - {label: "powered: ARG pick success, 95% interval high", paper: null, key: powered_arg.success.arg.ci.high}
+      - {label: "powered: RG - ARG success (paired)", paper: null, key: powered_arg.success.rg_minus_arg}
+      - {label: "powered: exact McNemar p, one-sided, RG succeeds more than ARG", paper: null, key: powered_arg.mcnemar_p}
+      - {label: "powered: ARG false alarms per trial", paper: null, key: powered_arg.false_alarms.arg.per_trial}
+      - {label: "powered: ARG false alarms per trial, 95% interval high", paper: null, key: powered_arg.false_alarms.arg.per_trial_ci.high}
+      - {label: "powered: RG false alarms per trial", paper: null, key: powered_arg.false_alarms.rg.per_trial}
+      - {label: "powered: OLG false alarms per trial", paper: null, key: powered.false_alarms.olg.per_trial}
+      - {label: "powered: exact McNemar p, one-sided, RG lifts several more often than ARG", paper: null, key: powered_arg.false_alarms.mcnemar_p}
+      - {label: "powered: time per pick, OLG (simulated s)", paper: null, key: powered_protocols.olg.time_per_pick_s.mean}
+      - {label: "powered: time per pick, RG (simulated s)", paper: null, key: powered_protocols.rg.time_per_pick_s.mean}
+      - {label: "powered: time per pick, ARG (simulated s)", paper: null, key: powered_protocols.arg.time_per_pick_s.mean}
       - {label: "sensing bench: median tilt error, tilts up to 20 deg (deg)", paper: null, key: sensing.tilt_error_median_deg}
       - {label: "sensing bench: p90 tilt error, tilts up to 20 deg (deg)", paper: null, key: sensing.tilt_error_p90_deg}
       - {label: "sensing bench: correlation of estimated and true tilt", paper: null, key: sensing.tilt_correlation}

@@ -132,10 +132,13 @@ def sensitivity_curve(rows: pd.DataFrame, *, confidence: float = 0.95) -> list[d
 
 def _paired_outcome(pairs: pd.DataFrame, outcome: str, protocols, *, confidence: float) -> dict:
     first, second = protocols
-    rg, olg = (pairs[f"{outcome}_{p}"].to_numpy(bool) for p in protocols)
+    hit_first, hit_second = (pairs[f"{outcome}_{p}"].to_numpy(bool) for p in protocols)
     n = len(pairs)
     table = np.array(
-        [[np.sum(rg & olg), np.sum(rg & ~olg)], [np.sum(~rg & olg), np.sum(~rg & ~olg)]]
+        [
+            [np.sum(hit_first & hit_second), np.sum(hit_first & ~hit_second)],
+            [np.sum(~hit_first & hit_second), np.sum(~hit_first & ~hit_second)],
+        ]
     )
     difference = paired_difference_interval(table, confidence=confidence)
     return {
@@ -145,9 +148,9 @@ def _paired_outcome(pairs: pd.DataFrame, outcome: str, protocols, *, confidence:
                 "rate": float(hits.mean()) if n else None,
                 "ci": interval(int(hits.sum()), n, confidence=confidence),
             }
-            for protocol, hits in ((first, rg), (second, olg))
+            for protocol, hits in ((first, hit_first), (second, hit_second))
         },
-        f"{first}_minus_{second}": float(rg.mean() - olg.mean()) if n else None,
+        f"{first}_minus_{second}": float(hit_first.mean() - hit_second.mean()) if n else None,
         f"{first}_minus_{second}_ci": None
         if difference is None
         else {"low": difference[0], "high": difference[1]},

@@ -13,6 +13,12 @@ part of thickness ``t`` at most ``B0 A min(1, t / saturation_thickness)``; when 
 over one part ask for more, their ``B_i`` are scaled down together, so the pull falls with the
 square of that share.
 
+Current. The coil's current ``I`` drives the flux below saturation (``B`` grows with ``I``),
+so every pull, on a face element or propagated, is scaled by the current share
+``(I / I_max)**2`` (:attr:`Magnet.current`, 1 by default: full current, the rating above). The
+saturation cap stays the one at full current (a saturated thin part would lose less than the
+square at a lower current; this reading errs on the side of a weaker hold).
+
 Holding (:class:`Magnet`): a part seated on the face holds until its load exceeds the pull
 along the axis or ``friction * pull`` across it (shear through friction).
 
@@ -116,6 +122,7 @@ class Magnet:
     load). The load is its weight, its inertia with the disc's acceleration and the contact
     forces of the steel it touches. Parts across a gap are pulled by at most what closes
     half the gap in one step (a 15 g part under 5 N would jump a 0.2 mm gap many times over).
+    The disc carries each held part's load (:meth:`apply`), so the sensors weigh what hangs.
 
     Parameters
     ----------
@@ -132,11 +139,25 @@ class Magnet:
     def __init__(self, client, disc, params: MagnetParams, steel, areas) -> None:
         self.client, self.disc, self.params, self.steel = client, disc, params, steel
         self.areas = areas
+        self.current = 1.0
         self.held: dict[int, tuple] = {}
         self.flux: dict[int, float] = {}
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
+        self._loads: dict[int, np.ndarray] = {}
         self._velocity = np.zeros(3)
+
+    @property
+    def current(self) -> float:
+        """The coil current as a share of the rated current, in [0, 1]."""
+        return self._current
+
+    @current.setter
+    def current(self, value: float) -> None:
+        value = float(value)
+        if not 0.0 <= value <= 1.0:
+            raise ValueError(f"magnet current share {value}: must lie in [0, 1]")
+        self._current, self._scale = value, value**2
 
     def mass(self, body: int) -> float:
         """Mass of `body` (kg), cached."""
@@ -146,17 +167,19 @@ class Magnet:
 
     def release(self) -> None:
         """Switch off: let go of every held part."""
-        self.held, self.flux = {}, {}
+        self.held, self.flux, self._loads = {}, {}, {}
 
     def update(self, hits, axis: np.ndarray, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
-        self._pulls, self.flux = element_pulls(
-            hits.gaps, self.areas, hits.bodies, self.steel, self.params
-        )
+        # Held parts keep the pull they seated with at full current (`held` values), so a
+        # change of current acts on them at once.
+        full, self.flux = element_pulls(hits.gaps, self.areas, hits.bodies, self.steel, self.params)
+        self._pulls = full * self._scale
         velocity = np.asarray(pb.getBaseVelocity(self.disc, physicsClientId=self.client)[0])
         acceleration, self._velocity = (velocity - self._velocity) / time_step, velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         inverse = pb.invertTransform(*disc_pose)
+        self._loads = {}
         for body, (_, pull) in list(self.held.items()):
             load = self.mass(body) * (np.array([0.0, 0.0, -GRAVITY]) - acceleration)
             for contact in pb.getContactPoints(bodyA=body, physicsClientId=self.client):
@@ -164,13 +187,16 @@ class Magnet:
                     load = load + contact[9] * np.asarray(contact[7])
             normal = -float(load @ axis)  # pulling the part off the face
             shear = float(np.linalg.norm(load - axis * (load @ axis)))
+            pull = pull * self._scale
             if normal > pull or shear > self.params.friction * pull:
                 del self.held[body]
+            else:
+                self._loads[body] = load
         seated = np.unique(hits.bodies[hits.gaps <= self.SEATED_GAP])
         for body in seated.tolist():
             if body in self.steel and body not in self.held:
                 pose = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
-                pull = float(self._pulls[hits.bodies == body].sum())
+                pull = float(full[hits.bodies == body].sum())
                 self.held[body] = (pb.multiplyTransforms(*inverse, *pose), pull)
 
     def apply(self, hits, axis: np.ndarray, centre: np.ndarray, time_step: float):
@@ -195,7 +221,10 @@ class Magnet:
                 reaction -= force
                 moment += np.cross(hits.points[k] - centre, -force)
         for body in self.held:
-            reaction += np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
+            # What the part asks of the magnet (its weight, inertia and the contacts of what
+            # rests on it or presses it) the magnet passes on to the disc.
+            weight = np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
+            reaction += self._loads.get(body, weight)
         self._propagate()
         return reaction, moment
 
@@ -224,6 +253,7 @@ class Magnet:
                     continue
                 # contactNormalOnB points from the other body (B) towards the held one (A).
                 force = np.asarray(contact[7]) * self.params.propagation_force * share
+                force = force * self._scale
                 pb.applyExternalForce(
                     other, -1, force.tolist(), list(contact[6]), pb.WORLD_FRAME, self.client
                 )

@@ -160,6 +160,27 @@ bench:
   instrument_azimuths: [0, 90]
   goal_max_tilt_deg: 20
 
+# Clearing a whole tray (issue 13; rsn.grasp.tray_clear): the Figure 12 tray of 31 instruments,
+# `trays` seeded trays, each cleared under every protocol from the same settled start (paired).
+# The next pile: fewest failures in a row, then the highest (rsn.grasp.tray_scene).
+tray:
+  trays: 20
+  protocols: [olg, rg, arg]
+  # The attempt budget: 3 x 31 attempts per tray.
+  attempts_per_instrument: 3
+  # The camera's overview of the whole tray that chooses the next pile (m per pixel; the pile
+  # itself is planned from the 1 mm view of `camera`), and the pixels a pile must show.
+  overview_resolution: 0.003
+  min_pixels: 4
+  # The figure: tray `figure_tray` before, every `snapshot_every` attempts, and at the end.
+  figure_tray: 0
+  snapshot_every: 10
+  # Intervals: percentile bootstrap over trays (the tray is the unit: attempts on one tray are
+  # not independent), `resamples` draws at `confidence`.
+  bootstrap:
+    resamples: 2000
+    confidence: 0.95
+
 figure:
   # Figure 6 is drawn for this dataset image (original id) and pile (LabelMe object, 1-based).
   original: 1

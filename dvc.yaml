@@ -513,6 +513,51 @@ stages:
       - ${paths.grasp_figures}/sensitivity.png:
           cache: false
 
+  grasp_tray:
+    cmd: python stages/grasp_tray.py --params params.yaml
+    deps:
+      - stages/grasp_tray.py
+      - src/rsn/grasp/grasp_tray.py
+      - src/rsn/grasp/tray_scene.py
+      - src/rsn/grasp/tray_clear.py
+      - src/rsn/grasp/tray_metrics.py
+      - src/rsn/grasp/tray_figures.py
+      - src/rsn/grasp/protocol.py
+      - src/rsn/grasp/sigma.py
+      - src/rsn/grasp/calibration.py
+      - src/rsn/grasp/camera.py
+      - src/rsn/grasp/control.py
+      - src/rsn/grasp/forces.py
+      - src/rsn/grasp/geometry.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/magnet.py
+      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/rig.py
+      - src/rsn/grasp/scene.py
+      - src/rsn/grasp/traces.py
+      - src/rsn/seeding.py
+      - ${paths.grasp_sigma}
+    params:
+      - seed
+      - grasp.tray
+      - grasp.standing_fraction
+      - grasp.settle_s
+      - grasp.dynamic_margin_mm
+      - grasp.rig
+      - grasp.calibration
+      - grasp.camera
+      - grasp.pose
+      - grasp.noise
+      - grasp.control
+    outs:
+      - ${paths.grasp_tray_attempts}
+      - ${paths.grasp_tray}:
+          cache: false
+      - ${paths.grasp_tray_figures}/tray_snapshots.png:
+          cache: false
+      - ${paths.grasp_tray_figures}/tray_remaining.png:
+          cache: false
+
   grasp_pose_figure:
     cmd: python stages/grasp_pose_figure.py --params params.yaml
     deps:
@@ -586,6 +631,7 @@ stages:
 # outputs beside them, read by the report; per-fold detail belongs in those, not here.
 metrics:
   - ${paths.claims}
+  - ${paths.grasp_tray}
   - ${paths.segmentation_reports}/metrics.json
   - ${paths.recognition_reports}/metrics.json
   - ${paths.recognition_reports}/search.json
@@ -622,3 +668,5 @@ plots:
   - ${paths.grasp_figures}/fig13_success.png
   - ${paths.grasp_figures}/sensing_bench.png
   - ${paths.grasp_figures}/sensitivity.png
+  - ${paths.grasp_tray_figures}/tray_snapshots.png
+  - ${paths.grasp_tray_figures}/tray_remaining.png

@@ -27,6 +27,9 @@ paths:
   grasp_metrics: reports/grasp/metrics.json
   grasp_pose: reports/grasp/pose.json
   grasp_figures: reports/grasp/figures
+  grasp_tray_attempts: data/grasp/tray_attempts.csv
+  grasp_tray: reports/grasp/tray.json
+  grasp_tray_figures: reports/grasp/figures
   recognition: data/recognition
   recognition_reports: reports/recognition
   claims: reports/claims.json
@@ -301,6 +304,20 @@ grasp:
     - 0
     - 90
     goal_max_tilt_deg: 20
+  tray:
+    trays: 20
+    protocols:
+    - olg
+    - rg
+    - arg
+    attempts_per_instrument: 3
+    overview_resolution: 0.003
+    min_pixels: 4
+    figure_tray: 0
+    snapshot_every: 10
+    bootstrap:
+      resamples: 2000
+      confidence: 0.95
   figure:
     original: 1
     pile: 1

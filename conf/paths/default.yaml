@@ -34,6 +34,10 @@ grasp_simulation: ${.grasp_reports}/simulation.json
 grasp_metrics: ${.grasp_reports}/metrics.json
 grasp_pose: ${.grasp_reports}/pose.json
 grasp_figures: ${.grasp_reports}/figures
+# the tray study (grasp_tray): its attempt log, metrics and figures
+grasp_tray_attempts: ${.grasp}/tray_attempts.csv
+grasp_tray: ${.grasp_reports}/tray.json
+grasp_tray_figures: ${.grasp_figures}
 # recognition
 recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition

@@ -46,6 +46,13 @@ grasp:
     sensitivity:
       scenes_per_type: 1
       added_angles_deg: [0, 15]
+  # Two trays on a small budget (a third of the instruments' worth of attempts).
+  tray:
+    trays: 2
+    attempts_per_instrument: 0.2
+    snapshot_every: 2
+    bootstrap:
+      resamples: 200
   bench:
     plate_tilts_deg: [0, 10, 20]
     azimuths: 4

@@ -126,7 +126,11 @@ def clear_tray(
 def tray_overview(client: int, bodies: list[int], resolution: float):
     """The rig camera's view of the whole tray: height ``(H, W)`` (m), label, geometry."""
     return heightmap(
-        client, bodies, centre=(0.0, 0.0), size=tuple(2 * h for h in TRAY_HALF), resolution=resolution
+        client,
+        bodies,
+        centre=(0.0, 0.0),
+        size=tuple(2 * h for h in TRAY_HALF),
+        resolution=resolution,
     )
 
 
@@ -191,13 +195,22 @@ def _pick(tray, left, poses, plan, protocol, grasp, params, calibration, gains, 
     client = new_world(params)
     try:
         bodies, _ = build_world(client, layout, poses=[poses[i] for i in left], dynamic=dynamic)
-        steel = {b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)}
+        steel = {
+            b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
+        }
         effector = EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
         effector.step(params.steps_per_read * PARK_READS)
         start = effector.time
         log = Logger(effector, calibration, {"protocol": protocol})
         outcome = pick(
-            effector, protocol, calibration, grasp, approach, client, bodies[left.index(target)], log
+            effector,
+            protocol,
+            calibration,
+            grasp,
+            approach,
+            client,
+            bodies[left.index(target)],
+            log,
         )
         outcome["duration_s"] = effector.time - start
         on_the_pad = set(on_pad(client, bodies))

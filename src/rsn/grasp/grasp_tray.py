@@ -1,0 +1,132 @@
+"""DVC stage ``grasp_tray``: clearing whole trays under each protocol, paired (issue 13).
+
+``grasp.tray.trays`` seeded trays (:mod:`rsn.grasp.tray_scene`), each settled once and cleared
+under every protocol of ``grasp.tray.protocols`` from that same settled start
+(:mod:`rsn.grasp.tray_clear`), with the same camera noise per attempt number. Protocols that
+:data:`rsn.grasp.traces.PROTOCOLS` does not know yet (``arg`` before the adaptive protocol
+lands) are not run: a warning, and ``tray.json`` lists them under ``not_run``. The sensors are
+calibrated in the rig as in ``grasp_simulate``; sigma_ref comes from ``grasp_calibrate_sigma``.
+Trays and protocols run in parallel (joblib over ``cfg.jobs``; each job its own pybullet
+worlds, so the worker count never changes a result).
+
+Outputs: ``paths.grasp_tray_attempts`` (one row per attempt), ``paths.grasp_tray`` (the
+metrics per protocol, :mod:`rsn.grasp.tray_metrics`; simulated seconds only, wall time goes
+to MLflow) and the figures under ``paths.grasp_tray_figures`` (:mod:`rsn.grasp.tray_figures`).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import pandas as pd
+import pybullet as pb
+from joblib import Parallel, delayed
+from omegaconf import DictConfig, OmegaConf
+from tqdm import tqdm
+
+from rsn.grasp.calibration import calibrate, sensor_gains
+from rsn.grasp.control import Gains
+from rsn.grasp.instruments import mayo_set
+from rsn.grasp.rig import RigParams, new_world
+from rsn.grasp.sigma import read_sigma_ref
+from rsn.grasp.traces import PROTOCOLS
+from rsn.grasp.tray_clear import clear_tray
+from rsn.grasp.tray_figures import remaining_figure, snapshot_figure
+from rsn.grasp.tray_metrics import tray_metrics
+from rsn.grasp.tray_scene import Tray, settled_tray
+from rsn.io import atomic_path, write_json
+
+log = logging.getLogger("rsn")
+
+
+def _settle(index: int, grasp: dict, seed: int) -> Tray:
+    params = RigParams.from_config(grasp["rig"])
+    client = new_world(params)
+    try:
+        steps = int(round(grasp["settle_s"] / params.time_step))
+        return settled_tray(
+            client, index, seed, standing_fraction=grasp["standing_fraction"], settle_steps=steps
+        )
+    finally:
+        pb.disconnect(client)
+
+
+def _protocols(settings: dict) -> tuple[list[str], list[str]]:
+    wanted = list(settings["protocols"])
+    if not wanted:
+        raise ValueError("grasp.tray.protocols is empty: name at least one protocol")
+    return [p for p in wanted if p in PROTOCOLS], [p for p in wanted if p not in PROTOCOLS]
+
+
+def run(cfg: DictConfig) -> dict:
+    """Stage entry: settle the trays, clear each under every protocol, write the outputs."""
+    grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    settings, seed = grasp["tray"], int(cfg.seed)
+    trays = int(settings["trays"])
+    if trays < 1:
+        raise ValueError(f"grasp.tray.trays = {trays}: need at least one tray")
+    protocols, not_run = _protocols(settings)
+    if not_run:
+        log.warning("grasp_tray: protocols %s are not implemented here; not run", not_run)
+    sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
+    params = RigParams.from_config(grasp["rig"])
+    gains = sensor_gains(seed, params.sensor_gain_spread)
+    calibration = calibrate(
+        params, Gains.from_config(grasp["control"]), gains, seed, **grasp["calibration"]
+    )
+    start = time.perf_counter()
+    jobs = int(cfg.jobs)
+    settled = Parallel(n_jobs=jobs)(delayed(_settle)(k, grasp, seed) for k in range(trays))
+    figure_tray = int(settings["figure_tray"]) % trays
+    every = int(settings["snapshot_every"])
+    work = [(tray, p) for tray in settled for p in protocols]
+    results = Parallel(n_jobs=jobs)(
+        delayed(clear_tray)(
+            tray,
+            protocol,
+            grasp,
+            seed,
+            calibration,
+            gains,
+            sigma_ref,
+            snapshot_every=every if tray.index == figure_tray else None,
+        )
+        for tray, protocol in tqdm(work, desc="grasp trays")
+    )
+    wall = time.perf_counter() - start
+    attempts = pd.DataFrame([row for rows, _ in results for row in rows])
+    with atomic_path(cfg.paths.grasp_tray_attempts) as tmp:
+        attempts.to_csv(tmp, index=False, float_format="%.6g")
+    instruments = len(mayo_set())
+    metrics = tray_metrics(
+        attempts,
+        instruments=instruments,
+        resamples=int(settings["bootstrap"]["resamples"]),
+        confidence=float(settings["bootstrap"]["confidence"]),
+        seed=seed,
+    )
+    write_json(
+        cfg.paths.grasp_tray,
+        {
+            **metrics,
+            "not_run": not_run,
+            "instruments_per_tray": instruments,
+            "interval": "percentile bootstrap over trays",
+            "confidence": float(settings["bootstrap"]["confidence"]),
+        },
+    )
+    snapshots = {p: s for (tray, p), (_, s) in zip(work, results, strict=True) if s}
+    snapshot_figure(snapshots, cfg.paths.grasp_tray_figures, tray=figure_tray)
+    remaining_figure(attempts, cfg.paths.grasp_tray_figures, instruments=instruments)
+    flat = {
+        f"{p}.{k}": v
+        for p, m in metrics.items()
+        for k, v in m.items()
+        if isinstance(v, int | float)
+    }
+    simulated = float(attempts["duration_s"].sum())
+    return {
+        "metrics": flat | {"wall_s": wall, "simulated_s_per_wall_s": simulated / wall},
+        "artifacts": [cfg.paths.grasp_tray, cfg.paths.grasp_tray_attempts],
+    }

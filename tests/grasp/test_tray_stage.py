@@ -1,0 +1,48 @@
+"""Stage grasp_tray end to end on the smoke profile's trays, on its own dvc.yaml view."""
+
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from rsn.grasp import grasp_tray
+from rsn.grasp.tray_figures import REMAINING, SNAPSHOTS
+from rsn.grasp.tray_metrics import CAUSES
+
+
+def _sigma(cfg) -> None:
+    Path(cfg.paths.grasp_sigma).parent.mkdir(parents=True, exist_ok=True)
+    Path(cfg.paths.grasp_sigma).write_text(json.dumps({"sigma_ref": 0.0082}))
+
+
+@pytest.mark.slow  # two trays x two protocols x 3 attempts in the rig, ~20 s of CPU
+def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config):
+    cfg = stage_config(
+        "grasp_tray", "grasp.tray.protocols=[olg,rg]", "grasp.tray.attempts_per_instrument=0.1"
+    )
+    _sigma(cfg)
+    grasp_tray.run(cfg)
+    attempts = pd.read_csv(cfg.paths.grasp_tray_attempts, keep_default_na=False)
+    assert set(attempts["protocol"]) == {"olg", "rg"}
+    # Paired: every tray under both protocols, each within the budget of round(0.1 x 31).
+    assert (attempts.groupby("tray")["protocol"].nunique() == 2).all()
+    assert attempts.groupby(["tray", "protocol"]).size().max() <= 3
+    assert set(attempts.loc[attempts["picked"] == 0, "failure"]) <= set(CAUSES)
+    assert (attempts.loc[attempts["picked"] > 0, "failure"] == "").all()
+    report = json.loads(Path(cfg.paths.grasp_tray).read_text())
+    assert report["not_run"] == [] and report["instruments_per_tray"] == 31
+    for protocol in ("olg", "rg"):
+        metrics = report[protocol]
+        assert metrics["trays"] == 2
+        low, high = metrics["cleared_fraction_ci"]
+        assert low <= metrics["cleared_fraction"] <= high
+    folder = Path(cfg.paths.grasp_tray_figures)
+    assert (folder / SNAPSHOTS).stat().st_size > 5_000 and (folder / REMAINING).is_file()
+
+
+def test_tray_stage_names_the_protocols_it_cannot_run(stage_config):
+    cfg = stage_config("grasp_tray", "grasp.tray.protocols=[]")
+    _sigma(cfg)
+    with pytest.raises(ValueError, match="grasp.tray.protocols is empty"):
+        grasp_tray.run(cfg)

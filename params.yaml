@@ -311,8 +311,9 @@ grasp:
     - rg
     - arg
     attempts_per_instrument: 3
-    overview_resolution: 0.003
+    overview_resolution: 0.004
     min_pixels: 4
+    view_margin_mm: 10
     figure_tray: 0
     snapshot_every: 10
     bootstrap:

@@ -170,8 +170,11 @@ tray:
   attempts_per_instrument: 3
   # The camera's overview of the whole tray that chooses the next pile (m per pixel; the pile
   # itself is planned from the 1 mm view of `camera`), and the pixels a pile must show.
-  overview_resolution: 0.003
+  overview_resolution: 0.004
   min_pixels: 4
+  # The pile's 1 mm view casts rays only within its bounding box grown by this margin (the
+  # plan reads the pile's pixels and 2-4 around them; the rest of the view is the same tray).
+  view_margin_mm: 10
   # The figure: tray `figure_tray` before, every `snapshot_every` attempts, and at the end.
   figure_tray: 0
   snapshot_every: 10

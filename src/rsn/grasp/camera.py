@@ -51,6 +51,7 @@ def heightmap(
     centre: tuple[float, float],
     size: tuple[float, float],
     resolution: float,
+    within: tuple[float, float, float, float] | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict]:
     """A top-down height image of the scene by ray casting (the rig's depth camera).
 
@@ -65,6 +66,9 @@ def heightmap(
         ``(width along x, height along y)`` in metres.
     resolution : float, keyword-only
         Metres per pixel.
+    within : (x_min, y_min, x_max, y_max) or None, keyword-only
+        Cast rays only at the pixels in this world box (m); the others see the bare tray
+        (height 0, label -1). None casts every pixel.
 
     Returns
     -------
@@ -83,13 +87,18 @@ def heightmap(
     xs = x0 + np.arange(cols) * resolution
     ys = y0 - np.arange(rows) * resolution
     grid_x, grid_y = np.meshgrid(xs, ys)
+    cast = np.ones(grid_x.size, dtype=bool)
+    if within is not None:
+        x_min, y_min, x_max, y_max = within
+        cast = (
+            (grid_x >= x_min) & (grid_x <= x_max) & (grid_y >= y_min) & (grid_y <= y_max)
+        ).ravel()
     top, bottom = 0.2, -0.02
-    starts = np.column_stack([grid_x.ravel(), grid_y.ravel(), np.full(grid_x.size, top)])
+    starts = np.column_stack([grid_x.ravel(), grid_y.ravel(), np.full(grid_x.size, top)])[cast]
     ends = starts.copy()
     ends[:, 2] = bottom
-    height = np.zeros(grid_x.size)
-    label = np.full(grid_x.size, -1, dtype=np.int64)
-    index = {body: i for i, body in enumerate(bodies)}
+    hit_body = np.full(len(starts), -1, dtype=np.int64)
+    hit_z = np.zeros(len(starts))
     chunk = 16384  # pybullet caps a batch's size
     for begin in range(0, len(starts), chunk):
         hits = pb.rayTestBatch(
@@ -98,18 +107,36 @@ def heightmap(
             collisionFilterMask=SCENE_GROUPS,
             physicsClientId=client,
         )
-        for offset, hit in enumerate(hits):
-            if hit[0] >= 0:
-                height[begin + offset] = max(0.0, hit[3][2])
-                label[begin + offset] = index.get(hit[0], -1)
+        hit_body[begin : begin + len(hits)] = [hit[0] for hit in hits]
+        hit_z[begin : begin + len(hits)] = [hit[3][2] for hit in hits]
+    index = np.full(max([*bodies, int(hit_body.max(initial=-1))]) + 2, -1, dtype=np.int64)
+    index[np.asarray(bodies, dtype=np.int64)] = np.arange(len(bodies))
+    seen = hit_body >= 0
+    height = np.zeros(grid_x.size)
+    label = np.full(grid_x.size, -1, dtype=np.int64)
+    height[np.flatnonzero(cast)[seen]] = np.maximum(0.0, hit_z[seen])
+    label[np.flatnonzero(cast)[seen]] = index[hit_body[seen]]
     geometry = {"x0": float(x0), "y0": float(y0), "resolution": float(resolution)}
     return height.reshape(rows, cols), label.reshape(rows, cols), geometry
 
 
 def camera_view(
-    client: int, bodies: list[int], members: list[int], camera: dict, noise_rng: np.random.Generator
+    client: int,
+    bodies: list[int],
+    members: list[int],
+    camera: dict,
+    noise_rng: np.random.Generator,
+    *,
+    margin: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
     """The depth camera's view of the pile `members` (indices into `bodies`).
+
+    With `margin` (m), rays are cast only within the pile's bounding box grown by `margin`
+    (elsewhere the image shows the bare tray), for a fraction of the rays: the pose estimate
+    and the approach read the pile's pixels and a few around them, so they see the same image
+    there (only Canny's hysteresis, which links edges across the whole image, and a grazing
+    ray that Bullet's batch resolves differently move it: microns at the aim, a pixel of the
+    mask, on the tray test).
 
     Returns
     -------
@@ -126,12 +153,18 @@ def camera_view(
             for i in members
         ]
     )
+    within = None
+    if margin is not None:
+        boxes = np.array([pb.getAABB(bodies[i], physicsClientId=client) for i in members])
+        low, high = boxes[:, 0, :2].min(axis=0) - margin, boxes[:, 1, :2].max(axis=0) + margin
+        within = (low[0], low[1], high[0], high[1])
     height, label, geometry = heightmap(
         client,
         bodies,
         centre=tuple(xy.mean(axis=0)),
         size=tuple(camera["roi"]),
         resolution=camera["resolution"],
+        within=within,
     )
     levels = camera["depth_offset"] + height * 1000 * camera["depth_levels_per_mm"]
     levels += noise_rng.normal(0.0, camera["depth_noise"], levels.shape)

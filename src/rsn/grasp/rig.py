@@ -186,6 +186,10 @@ class EndEffector:
         pb.setCollisionFilterGroupMask(self.body, -1, DISC_GROUP, -1, physicsClientId=client)
         self.magnet = Magnet(client, self.body, params.magnet, self.steel, self._areas)
         self.magnet_on = False
+        # The axial deflection at which the arm yields (a constant of the mount).
+        self._yield_offset = params.wrist_max_force / _static(
+            4 * params.sensor_stiffness, params.disc_mass, params
+        )
 
     # -- state -------------------------------------------------------------------------------
     def actual_face(self) -> tuple[np.ndarray, np.ndarray]:
@@ -238,7 +242,7 @@ class EndEffector:
         axis, half = self.rotation[:, 2], p.disc_thickness / 2
         anchor = self.position + axis * half
         k_axial = 4 * p.sensor_stiffness
-        excess = axis @ (centre - anchor) - p.wrist_max_force / _static(k_axial, p.disc_mass, p)
+        excess = axis @ (centre - anchor) - self._yield_offset
         if excess > 0:  # the arm yields beyond its force limit
             anchor = anchor + axis * excess
         offset = centre - anchor
@@ -307,13 +311,26 @@ class EndEffector:
         # The last step's contact forces on the disc and their moment about its centre: a
         # load the mount's implicit step knows of, so that the springs meet a contact with
         # their own stiffness (unknown, it would see one softened by the step, many times over).
-        centre, _ = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
-        force, moment = np.zeros(3), np.zeros(3)
-        for c in pb.getContactPoints(bodyA=self.body, physicsClientId=self.client):
-            f = c[9] * np.asarray(c[7]) + c[10] * np.asarray(c[11]) + c[12] * np.asarray(c[13])
-            force += f
-            moment += np.cross(np.asarray(c[5]) - centre, f)
-        return force, moment
+        # Summed in Python floats in numpy's order (the same sums, bit for bit, without the
+        # cost of small arrays: this runs every physics step).
+        contacts = pb.getContactPoints(bodyA=self.body, physicsClientId=self.client)
+        if not contacts:
+            return np.zeros(3), np.zeros(3)
+        cx, cy, cz = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)[0]
+        fx = fy = fz = mx = my = mz = 0.0
+        for c in contacts:
+            (nx, ny, nz), (ax, ay, az), (bx, by, bz) = c[7], c[11], c[13]
+            f0 = c[9] * nx + c[10] * ax + c[12] * bx
+            f1 = c[9] * ny + c[10] * ay + c[12] * by
+            f2 = c[9] * nz + c[10] * az + c[12] * bz
+            r0, r1, r2 = c[5][0] - cx, c[5][1] - cy, c[5][2] - cz
+            fx, fy, fz = fx + f0, fy + f1, fz + f2
+            mx, my, mz = (
+                mx + (r1 * f2 - r2 * f1),
+                my + (r2 * f0 - r0 * f2),
+                mz + (r0 * f1 - r1 * f0),
+            )
+        return np.array([fx, fy, fz]), np.array([mx, my, mz])
 
     def step(self, steps: int) -> np.ndarray:
         """Advance `steps` physics steps at the current wrist pose; mean sensor loads ``(4,)``."""

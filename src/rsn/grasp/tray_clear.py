@@ -155,7 +155,14 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
         if pile is None or view_rng is None:
             return height, pile, None
         members = piles[pile]
-        depth, mask, geometry = camera_view(client, bodies, members, grasp["camera"], view_rng)
+        depth, mask, geometry = camera_view(
+            client,
+            bodies,
+            members,
+            grasp["camera"],
+            view_rng,
+            margin=settings["view_margin_mm"] / 1000,
+        )
         try:
             approach = plan_approach(
                 depth,

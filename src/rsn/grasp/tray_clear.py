@@ -176,10 +176,11 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
             )
         except ValueError:
             return height, pile, None
-        target = left[_under(client, bodies, members, approach.aim)]
-        layout = replace(layout, target_pile=pile)
-        dynamic = near_piles(client, bodies, layout, margin=grasp["dynamic_margin_mm"] / 1000)
-        return height, pile, (approach, target, dynamic)
+        under = _under(client, bodies, members, approach.aim)
+        margin = grasp["dynamic_margin_mm"] / 1000
+        near = near_piles(client, bodies, replace(layout, target_pile=pile), margin=margin)
+        moving = {left[k] for k, p in enumerate(layout.placements) if p.pile in near}
+        return height, pile, (approach, left[under], moving)
     finally:
         pb.disconnect(client)
 
@@ -197,11 +198,19 @@ def _under(client: int, bodies: list[int], members: list[int], aim: np.ndarray) 
 
 
 def _pick(tray, left, poses, plan, protocol, grasp, params, calibration, gains, noise):
-    approach, target, dynamic = plan
-    layout = _subset(tray.layout, left, tray.layout.placements[target].pile)
+    approach, target, moving = plan
+    # Rebuilt with the moving instruments as pile 1 and the rest as pile 0 (build_world's
+    # dynamic set is one of piles).
+    layout = _subset(tray.layout, left, 1)
+    layout = replace(
+        layout,
+        placements=[
+            replace(p, pile=int(i in moving)) for i, p in zip(left, layout.placements, strict=True)
+        ],
+    )
     client = new_world(params)
     try:
-        bodies, _ = build_world(client, layout, poses=[poses[i] for i in left], dynamic=dynamic)
+        bodies, _ = build_world(client, layout, poses=[poses[i] for i in left], dynamic={1})
         steel = {
             b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
         }

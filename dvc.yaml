@@ -522,6 +522,8 @@ stages:
       - src/rsn/grasp/tray_clear.py
       - src/rsn/grasp/tray_metrics.py
       - src/rsn/grasp/tray_figures.py
+      - src/rsn/figures.py
+      - src/rsn/io.py
       - src/rsn/grasp/protocol.py
       - src/rsn/grasp/sigma.py
       - src/rsn/grasp/calibration.py
@@ -612,6 +614,7 @@ stages:
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.segmentation_reports}/figures
       - ${paths.grasp_metrics}
+      - ${paths.grasp_tray}
       - ${paths.grasp_figures}
       - ${paths.recognition_reports}/metrics.json
       - ${paths.recognition_reports}/robustness.json
@@ -631,12 +634,12 @@ stages:
 # outputs beside them, read by the report; per-fold detail belongs in those, not here.
 metrics:
   - ${paths.claims}
-  - ${paths.grasp_tray}
   - ${paths.segmentation_reports}/metrics.json
   - ${paths.recognition_reports}/metrics.json
   - ${paths.recognition_reports}/search.json
   - ${paths.recognition_reports}/robustness.json
   - ${paths.grasp_metrics}
+  - ${paths.grasp_tray}
 
 plots:
   - segmentation PR curves (grouped, the compared frames):

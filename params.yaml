@@ -1011,6 +1011,143 @@ report:
     - label: label mean IoU vs image_rotated
       paper: null
       key: vs_published.label_mean_iou.mean
+  - name: 'Clearing a whole tray (issue 13, beyond the paper): the Figure 12 tray
+      of 31 instruments picked until empty or 3 x 31 attempts, paired trays per protocol;
+      95% percentile-bootstrap intervals over trays. Double picks per clearing attempt
+      are the tray''s false alarms per successful pick.'
+    metrics: reports/grasp/tray.json
+    config: grasp.tray
+    rows:
+    - label: 'tray, OLG: share of the tray cleared'
+      paper: null
+      key: olg.cleared_fraction
+    - label: 'tray, OLG: share of the tray cleared, 95% interval low'
+      paper: null
+      key: olg.cleared_fraction_ci.low
+    - label: 'tray, OLG: share of the tray cleared, 95% interval high'
+      paper: null
+      key: olg.cleared_fraction_ci.high
+    - label: 'tray, OLG: attempts per instrument cleared'
+      paper: null
+      key: olg.attempts_per_instrument
+    - label: 'tray, OLG: attempts per instrument cleared, 95% interval low'
+      paper: null
+      key: olg.attempts_per_instrument_ci.low
+    - label: 'tray, OLG: attempts per instrument cleared, 95% interval high'
+      paper: null
+      key: olg.attempts_per_instrument_ci.high
+    - label: 'tray, OLG: double picks per clearing attempt'
+      paper: 0.063
+      key: olg.double_pick_rate
+    - label: 'tray, OLG: double picks per clearing attempt, 95% interval low'
+      paper: null
+      key: olg.double_pick_rate_ci.low
+    - label: 'tray, OLG: double picks per clearing attempt, 95% interval high'
+      paper: null
+      key: olg.double_pick_rate_ci.high
+    - label: 'tray, OLG: instruments dropped off the tray, per tray'
+      paper: null
+      key: olg.dropped_off_tray
+    - label: 'tray, OLG: instruments dropped off the tray, per tray, 95% interval
+        low'
+      paper: null
+      key: olg.dropped_off_tray_ci.low
+    - label: 'tray, OLG: instruments dropped off the tray, per tray, 95% interval
+        high'
+      paper: null
+      key: olg.dropped_off_tray_ci.high
+    - label: 'tray, OLG: trays emptied within the budget'
+      paper: null
+      key: olg.trays_cleared
+    - label: 'tray, OLG: simulated seconds per tray'
+      paper: null
+      key: olg.time_per_tray_s
+    - label: 'tray, RG: share of the tray cleared'
+      paper: null
+      key: rg.cleared_fraction
+    - label: 'tray, RG: share of the tray cleared, 95% interval low'
+      paper: null
+      key: rg.cleared_fraction_ci.low
+    - label: 'tray, RG: share of the tray cleared, 95% interval high'
+      paper: null
+      key: rg.cleared_fraction_ci.high
+    - label: 'tray, RG: attempts per instrument cleared'
+      paper: null
+      key: rg.attempts_per_instrument
+    - label: 'tray, RG: attempts per instrument cleared, 95% interval low'
+      paper: null
+      key: rg.attempts_per_instrument_ci.low
+    - label: 'tray, RG: attempts per instrument cleared, 95% interval high'
+      paper: null
+      key: rg.attempts_per_instrument_ci.high
+    - label: 'tray, RG: double picks per clearing attempt'
+      paper: 0.13
+      key: rg.double_pick_rate
+    - label: 'tray, RG: double picks per clearing attempt, 95% interval low'
+      paper: null
+      key: rg.double_pick_rate_ci.low
+    - label: 'tray, RG: double picks per clearing attempt, 95% interval high'
+      paper: null
+      key: rg.double_pick_rate_ci.high
+    - label: 'tray, RG: instruments dropped off the tray, per tray'
+      paper: null
+      key: rg.dropped_off_tray
+    - label: 'tray, RG: instruments dropped off the tray, per tray, 95% interval low'
+      paper: null
+      key: rg.dropped_off_tray_ci.low
+    - label: 'tray, RG: instruments dropped off the tray, per tray, 95% interval high'
+      paper: null
+      key: rg.dropped_off_tray_ci.high
+    - label: 'tray, RG: trays emptied within the budget'
+      paper: null
+      key: rg.trays_cleared
+    - label: 'tray, RG: simulated seconds per tray'
+      paper: null
+      key: rg.time_per_tray_s
+    - label: 'tray, ARG: share of the tray cleared'
+      paper: null
+      key: arg.cleared_fraction
+    - label: 'tray, ARG: share of the tray cleared, 95% interval low'
+      paper: null
+      key: arg.cleared_fraction_ci.low
+    - label: 'tray, ARG: share of the tray cleared, 95% interval high'
+      paper: null
+      key: arg.cleared_fraction_ci.high
+    - label: 'tray, ARG: attempts per instrument cleared'
+      paper: null
+      key: arg.attempts_per_instrument
+    - label: 'tray, ARG: attempts per instrument cleared, 95% interval low'
+      paper: null
+      key: arg.attempts_per_instrument_ci.low
+    - label: 'tray, ARG: attempts per instrument cleared, 95% interval high'
+      paper: null
+      key: arg.attempts_per_instrument_ci.high
+    - label: 'tray, ARG: double picks per clearing attempt'
+      paper: null
+      key: arg.double_pick_rate
+    - label: 'tray, ARG: double picks per clearing attempt, 95% interval low'
+      paper: null
+      key: arg.double_pick_rate_ci.low
+    - label: 'tray, ARG: double picks per clearing attempt, 95% interval high'
+      paper: null
+      key: arg.double_pick_rate_ci.high
+    - label: 'tray, ARG: instruments dropped off the tray, per tray'
+      paper: null
+      key: arg.dropped_off_tray
+    - label: 'tray, ARG: instruments dropped off the tray, per tray, 95% interval
+        low'
+      paper: null
+      key: arg.dropped_off_tray_ci.low
+    - label: 'tray, ARG: instruments dropped off the tray, per tray, 95% interval
+        high'
+      paper: null
+      key: arg.dropped_off_tray_ci.high
+    - label: 'tray, ARG: trays emptied within the budget'
+      paper: null
+      key: arg.trays_cleared
+    - label: 'tray, ARG: simulated seconds per tray'
+      paper: null
+      key: arg.time_per_tray_s
   figures:
   - number: '4'
     title: Mayo segmentation
@@ -1091,6 +1228,19 @@ report:
     caption: Out-of-fold predictions of the best (feature, classifier) pair.
     config: recognition
     path: reports/recognition/figures/confusion.png
+  - number: T1
+    title: Clearing a tray
+    caption: One tray as the rig camera sees it (height above the tray) before the
+      first attempt, every few attempts and at the end, under each protocol from the
+      same settled start.
+    config: grasp.tray
+    path: reports/grasp/figures/tray_snapshots.png
+  - number: T2
+    title: Instruments left against attempts
+    caption: 'Instruments left on the tray after each attempt: the mean over trays
+      per protocol, with the band from the 10th to the 90th percentile of trays.'
+    config: grasp.tray
+    path: reports/grasp/figures/tray_remaining.png
 tracking:
   enabled: true
   uri: sqlite:///mlflow.db

@@ -28,6 +28,7 @@ def test_the_metrics_list_names_the_headline_files_only() -> None:
         "${paths.recognition_reports}/search.json",
         "${paths.recognition_reports}/robustness.json",
         "${paths.grasp_metrics}",
+        "${paths.grasp_tray}",
     ]
 
 

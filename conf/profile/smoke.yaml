@@ -46,10 +46,10 @@ grasp:
     sensitivity:
       scenes_per_type: 1
       added_angles_deg: [0, 15]
-  # Two trays on a small budget (a third of the instruments' worth of attempts).
+  # Two trays on a small budget: 3 attempts each (0.1 x 31).
   tray:
     trays: 2
-    attempts_per_instrument: 0.2
+    attempts_per_instrument: 0.1
     snapshot_every: 2
     bootstrap:
       resamples: 200

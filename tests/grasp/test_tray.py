@@ -70,7 +70,7 @@ def test_tray_metrics_on_a_hand_made_log():
     assert metrics["attempts_per_tray"] == 3.0 and metrics["time_per_tray_s"] == 12.0
     assert metrics["trays_cleared"] == 0.0
     # The bootstrap resamples the two trays: the interval spans the two trays' own values.
-    assert metrics["cleared_fraction_ci"] == [round(2 / 31, 6), round(4 / 31, 6)]
+    assert metrics["cleared_fraction_ci"] == {"low": round(2 / 31, 6), "high": round(4 / 31, 6)}
     again = tray_metrics(_log(), instruments=31, resamples=500, confidence=0.95, seed=1)
     assert again["rg"] == metrics
 

@@ -35,8 +35,8 @@ def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config)
     for protocol in ("olg", "rg"):
         metrics = report[protocol]
         assert metrics["trays"] == 2
-        low, high = metrics["cleared_fraction_ci"]
-        assert low <= metrics["cleared_fraction"] <= high
+        interval = metrics["cleared_fraction_ci"]
+        assert interval["low"] <= metrics["cleared_fraction"] <= interval["high"]
     folder = Path(cfg.paths.grasp_tray_figures)
     assert (folder / SNAPSHOTS).stat().st_size > 5_000 and (folder / REMAINING).is_file()
 

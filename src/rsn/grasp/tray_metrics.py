@@ -11,7 +11,7 @@ Per protocol, over its trays (``n`` trays of ``N`` instruments each):
 * ``attempts_per_tray``, ``time_per_tray_s`` (simulated seconds) and ``trays_cleared`` (the
   share of trays emptied within the budget).
 
-Every value carries a ``[low, high]`` percentile-bootstrap interval over trays (the tray is
+Every value carries a ``{low, high}`` percentile-bootstrap interval over trays (the tray is
 the resampling unit: attempts on one tray share its layout and history, so they are not
 independent; a pooled rate is recomputed on each resample of trays). The resampling is seeded
 (``rng(seed, "grasp", "tray", "bootstrap", protocol)``).
@@ -55,7 +55,7 @@ def tray_metrics(
     Returns
     -------
     dict
-        ``{protocol: {metric: value, metric + "_ci": [low, high], ...}}``.
+        ``{protocol: {metric: value, metric + "_ci": {"low", "high"}, ...}}``.
     """
     missing = sorted(set(COLUMNS) - set(attempts.columns))
     if missing:
@@ -80,10 +80,11 @@ def tray_metrics(
         for key, value in values.items():
             samples = np.array([b[key] for b in boot], dtype=float)
             metrics[key] = _clean(value)
-            metrics[f"{key}_ci"] = [
-                _clean(np.nanquantile(samples, alpha)) if np.isfinite(samples).any() else None,
-                _clean(np.nanquantile(samples, 1 - alpha)) if np.isfinite(samples).any() else None,
-            ]
+            defined = np.isfinite(samples).any()
+            metrics[f"{key}_ci"] = {
+                "low": _clean(np.nanquantile(samples, alpha)) if defined else None,
+                "high": _clean(np.nanquantile(samples, 1 - alpha)) if defined else None,
+            }
         out[str(protocol)] = metrics
     return out
 

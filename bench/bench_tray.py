@@ -1,10 +1,10 @@
 """Speed of the tray study and of the rig's result-preserving speed-ups, as ratios in one run.
 
 1. The rig, old against new: the smoke profile's grasp_simulate scenes (settle, camera, OLG and
-   RG trials) run in child processes on the sources of a baseline commit (``--baseline``,
-   ``git archive``) and on this checkout, alternately (``--rounds`` of each, so both see the same
-   load), in CPU seconds. Each child also prints a digest of every trial row and trace (floats
-   at 17 digits): equal digests mean the speed-up changed no result.
+   RG trials) run in child processes on a baseline commit's ``src/`` and ``conf/``
+   (``--baseline``, ``git archive``) and on this checkout, alternately (``--rounds`` of each,
+   so both see the same load), in CPU seconds. Each child also prints a digest of every trial
+   row and trace (floats at 17 digits): equal digests mean the speed-up changed no result.
 2. The tray: one tray cleared under RG for ``--attempts`` attempts, in CPU seconds per attempt
    and in baseline steps (one physics step of the settled tray with every instrument dynamic,
    measured in the same run).
@@ -124,7 +124,9 @@ def main() -> None:
         archive = Path(folder) / "baseline.tar"
         with archive.open("wb") as out:
             subprocess.run(
-                ["git", "-C", str(ROOT), "archive", args.baseline, "src"], stdout=out, check=True
+                ["git", "-C", str(ROOT), "archive", args.baseline, "src", "conf"],
+                stdout=out,
+                check=True,
             )
         with tarfile.open(archive) as tar:
             tar.extractall(folder, filter="data")

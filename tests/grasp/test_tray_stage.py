@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from rsn.grasp import grasp_tray
+from rsn.grasp.traces import PROTOCOLS
 from rsn.grasp.tray_figures import REMAINING, SNAPSHOTS
 from rsn.grasp.tray_metrics import CAUSES
 
@@ -41,8 +42,17 @@ def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config)
     assert (folder / SNAPSHOTS).stat().st_size > 5_000 and (folder / REMAINING).is_file()
 
 
-def test_tray_stage_names_the_protocols_it_cannot_run(stage_config):
+def test_tray_stage_needs_a_protocol(stage_config):
     cfg = stage_config("grasp_tray", "grasp.tray.protocols=[]")
     _sigma(cfg)
     with pytest.raises(ValueError, match="grasp.tray.protocols is empty"):
         grasp_tray.run(cfg)
+
+
+def test_tray_stage_runs_the_known_protocols_and_names_the_others():
+    # arg runs once the adaptive protocol is in rsn.grasp.traces.PROTOCOLS.
+    known = [p for p in ("olg", "rg", "arg") if p in PROTOCOLS]
+    assert grasp_tray._protocols({"protocols": ["olg", "rg", "arg", "xyz"]}) == (
+        known,
+        [p for p in ("olg", "rg", "arg", "xyz") if p not in known],
+    )

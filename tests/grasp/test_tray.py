@@ -14,7 +14,14 @@ from rsn.grasp.scene import build_world
 from rsn.grasp.tray_clear import clear_tray
 from rsn.grasp.tray_figures import remaining_curves
 from rsn.grasp.tray_metrics import tray_metrics
-from rsn.grasp.tray_scene import Tray, next_pile, on_tray, pile_masks, settled_tray
+from rsn.grasp.tray_scene import (
+    Tray,
+    next_pile,
+    on_tray,
+    pile_masks,
+    settled_tray,
+    split_piles,
+)
 from rsn.seeding import rng
 
 
@@ -36,6 +43,15 @@ def test_next_pile_is_the_highest_visible_then_moves_on_from_failures():
     assert next_pile(height, masks, {}, min_pixels=100) is None
     with pytest.raises(ValueError, match="pile 7: mask"):
         next_pile(height[:5], masks, {}, min_pixels=1)
+
+
+def test_a_pile_come_apart_is_two_piles():
+    label = np.full((8, 12), -1)
+    label[1:3, 1:4] = 0  # pile 3: instrument 0 on the left,
+    label[5:7, 8:11] = 2  # instrument 2 on the right, apart from it
+    label[5:7, 4:7] = 1  # pile 4: instrument 1, touching nothing of pile 3
+    parts = split_piles(label, {3: [0, 2], 4: [1]})
+    assert parts == {300: [0], 301: [2], 400: [1]}
 
 
 def test_on_tray_bounds():

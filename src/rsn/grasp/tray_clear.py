@@ -39,7 +39,7 @@ from rsn.grasp.instruments import SHAPES
 from rsn.grasp.protocol import PARK, pick
 from rsn.grasp.rig import EndEffector, RigParams, new_world
 from rsn.grasp.scene import TRAY_HALF, Layout, build_world, near_piles, on_pad
-from rsn.grasp.tray_scene import Tray, next_pile, on_tray, pile_masks
+from rsn.grasp.tray_scene import PART, Tray, next_pile, on_tray, pile_masks, split_piles
 from rsn.seeding import rng
 
 PARK_READS = 6  # guard reads the disc settles on its springs before a pick (as in a trial)
@@ -150,6 +150,7 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
         piles: dict[int, list[int]] = {}
         for k, placement in enumerate(layout.placements):
             piles.setdefault(placement.pile, []).append(k)
+        piles = split_piles(label, piles)
         masks = pile_masks(label, piles)
         pile = next_pile(height, masks, failures, min_pixels=int(settings["min_pixels"]))
         if pile is None or view_rng is None:
@@ -178,7 +179,7 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
             return height, pile, None
         under = _under(client, bodies, members, approach.aim)
         margin = grasp["dynamic_margin_mm"] / 1000
-        near = near_piles(client, bodies, replace(layout, target_pile=pile), margin=margin)
+        near = near_piles(client, bodies, replace(layout, target_pile=pile // PART), margin=margin)
         moving = {left[k] for k, p in enumerate(layout.placements) if p.pile in near}
         return height, pile, (approach, left[under], moving)
     finally:

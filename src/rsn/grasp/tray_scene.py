@@ -12,7 +12,9 @@ from.
 What the robot sees. Nothing is segmented: the rig's camera labels every pixel with the
 instrument it sees (:func:`rsn.grasp.camera.heightmap`), and a pile's mask is the pixels of
 the instruments still on the tray that the layout put in that pile (the pile masks of what is
-left, :func:`pile_masks`).
+left, :func:`pile_masks`). A pile that has come apart (its middle picked) is as many piles as
+its mask has connected parts (:func:`split_piles`; id ``pile * PART + part``): the pose
+estimate's scan line through the centroid of two parts would meet neither.
 
 The next pile (:func:`next_pile`): among the piles with at least ``min_pixels`` visible
 pixels, the one with the fewest failed attempts in a row (so the robot moves on from a pile
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 import pybullet as pb
 
@@ -40,6 +43,7 @@ from rsn.seeding import rng
 
 LAYOUT_DRAWS = 20
 OFF_TRAY_DROP = 0.005  # m below the tray's top: fallen off it
+PART = 100  # a split pile's id: pile * PART + part
 
 
 @dataclass(frozen=True)
@@ -92,6 +96,21 @@ def pile_masks(label: np.ndarray, piles: dict[int, list[int]]) -> dict[int, np.n
         Pile id to the instrument indices (into the label's numbering) still on the tray.
     """
     return {pile: np.isin(label, members) for pile, members in piles.items()}
+
+
+def split_piles(label: np.ndarray, piles: dict[int, list[int]]) -> dict[int, list[int]]:
+    """The piles of `piles` (id to instrument indices) split into their mask's connected parts
+    (8-connected in the label image ``(H, W) int``), ids ``pile * PART + part``; the members of
+    a part are the instruments seen in it."""
+    parts: dict[int, list[int]] = {}
+    for pile, members in piles.items():
+        count, components = cv2.connectedComponents(
+            np.isin(label, members).astype(np.uint8), connectivity=8
+        )
+        for part in range(1, min(count, PART)):
+            seen = np.unique(label[components == part])
+            parts[pile * PART + part - 1] = [int(k) for k in seen if k in members]
+    return parts
 
 
 def next_pile(

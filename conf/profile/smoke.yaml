@@ -1,5 +1,5 @@
 # @package _global_
-# The whole pipeline on a handful of originals, for CI and a first look: under 2 minutes.
+# The whole pipeline on a handful of originals, for CI and a first look: about 5 minutes on 2 cores.
 # One section per concern.
 profile:
   name: smoke

@@ -71,6 +71,21 @@ def test_list_values_are_ordered_and_ties_reported(tmp_path: Path) -> None:
     assert summary.warnings == ["2 trials tie for best (1, 2)"]
 
 
+def test_a_grid_tied_end_to_end_has_no_edge_to_warn_about(tmp_path: Path) -> None:
+    """Every trial ties: the metric is flat along the key, so no optimum lies beyond an edge."""
+    folder = _multirun(tmp_path, [_search(order, 0.9) for order in (2, 3, 4)])
+    summary = summarise(read_multirun(folder), "search.validation_accuracy.efd")
+    assert summary.best == [0, 1, 2]
+    assert summary.warnings == ["3 trials tie for best (0, 1, 2)"]
+    # Tied at both edges but not in the middle: each edge is warned about once.
+    folder = _multirun(tmp_path / "u", [_search(o, a) for o, a in [(2, 0.9), (3, 0.8), (4, 0.9)]])
+    warnings = summarise(read_multirun(folder), "search.validation_accuracy.efd").warnings
+    assert [w.split(" sits")[0] for w in warnings[1:]] == [
+        "best recognition.efd.order=2",
+        "best recognition.efd.order=4",
+    ]
+
+
 def test_errors_are_one_line(tmp_path: Path, capsys) -> None:
     assert main([str(tmp_path)]) == 1
     assert "not a Hydra multirun folder" in capsys.readouterr().err

@@ -94,17 +94,18 @@ def summarise(trials: list[Trial], metric: str, *, maximise: bool = True) -> Sum
         names = ", ".join(str(table.loc[i, "trial"]) for i in best)
         warnings.append(f"{len(best)} trials tie for best ({names})")
     for key in swept:
-        grid = _grid(table[key].tolist())
-        if len(grid) < 2:
+        grid = [_hashable(g) for g in _grid(table[key].tolist())]
+        at_best = {_hashable(table.loc[i, key]) for i in best}
+        # A key the best trials span end to end is flat there: no edge to look beyond.
+        if len(grid) < 2 or at_best >= set(grid):
             continue
-        for i in best:
-            value = table.loc[i, key]
-            position = [_hashable(g) for g in grid].index(_hashable(value))
-            if position in (0, len(grid) - 1):
-                warnings.append(
-                    f"best {key}={_show(value)} sits on the edge of its grid "
-                    f"[{', '.join(_show(g) for g in grid)}]: the optimum may lie beyond it"
-                )
+        for edge in dict.fromkeys(g for g in (grid[0], grid[-1]) if g in at_best):
+            value = next(table.loc[i, key] for i in best if _hashable(table.loc[i, key]) == edge)
+            warnings.append(
+                f"best {key}={_show(value)} sits on the edge of its grid "
+                f"[{', '.join(_show(g) for g in _grid(table[key].tolist()))}]: "
+                "the optimum may lie beyond it"
+            )
     return Summary(table, swept, metric, best, warnings)
 
 

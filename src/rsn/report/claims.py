@@ -17,8 +17,8 @@ that has a ``headline`` name, under that name, and the verdict counts::
 
     {"seg_max_f1": 0.867, ..., "reproduced": k, "not_reproduced": k, "inconclusive": k}
 
-A few short keys (nine today), so that ``dvc metrics show`` and ``dvc exp show --md`` fit a terminal;
-``dvc metrics show reports/claims.json`` (or any metrics file) shows the detail.
+A few short keys (nine today), so that ``dvc metrics show`` and ``dvc exp show --md`` fit a
+terminal; ``dvc metrics show reports/claims.json`` (or any metrics file) shows the detail.
 """
 
 from __future__ import annotations

@@ -18,15 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-import pybullet as pb
 
-from rsn.grasp.calibration import VERTICAL
-from rsn.grasp.camera import Approach
 from rsn.grasp.control import Logger
+from rsn.grasp.control_scene import bench_world, top_down_approach
 from rsn.grasp.instruments import SHAPES
-from rsn.grasp.protocol import PARK, approach_and_lift, finish
-from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, Placement, build_world, on_pad
+from rsn.grasp.protocol import approach_and_lift, finish
+from rsn.grasp.scene import Layout, Placement, on_pad
 from rsn.seeding import rng
 
 
@@ -77,22 +74,9 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         z = other.thickness / 2 + 0.0002
         placements.append(Placement(case.neighbour, (x, y + across, z), (0, 0, 0, 1), 0))
     layout = Layout(placements, 0, 0, False)
-    approach = Approach(
-        aim=np.array([x, y, target.thickness]),
-        rotation=VERTICAL,
-        pose=None,
-        standing=False,
-        estimated_normal=np.array([0.0, 0.0, 1.0]),
-    )
-    params = RigParams.from_config(grasp["rig"])
-    client = new_world(params)
-    try:
-        bodies, _ = build_world(client, layout)
-        for _ in range(40):
-            pb.stepSimulation(physicsClientId=client)
-        steel = {b: SHAPES[p.name].thickness for b, p in zip(bodies, placements, strict=True)}
-        noise = rng(0, "grasp", "adaptive-bench", case.name)
-        effector = EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
+    approach = top_down_approach(np.array([x, y, target.thickness]))
+    noise = rng(0, "grasp", "adaptive-bench", case.name)
+    with bench_world(layout, grasp, gains, noise) as (client, bodies, effector):
         log = Logger(effector, calibration, {"protocol": protocol, "instrument": case.target})
         lifted = approach_and_lift(
             effector, protocol, calibration, grasp, approach, client, bodies[0], log
@@ -101,8 +85,6 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         truth = 1000 * sum(effector.magnet.mass(body) for body in held)
         outcome = finish(effector, protocol, calibration, grasp, client, bodies[0], log, lifted)
         picked = len(on_pad(client, bodies))
-    finally:
-        pb.disconnect(client)
     return {
         "case": case.name,
         "protocol": protocol,

@@ -7,6 +7,9 @@ pick it. OLG's outcome on the same scene shows what the misalignment costs witho
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 import numpy as np
 import pybullet as pb
 
@@ -18,6 +21,8 @@ from rsn.grasp.protocol import PARK, pick
 from rsn.grasp.rig import EndEffector, RigParams, new_world
 from rsn.grasp.scene import Layout, Placement, build_world, on_pad
 from rsn.seeding import rng
+
+SETTLE_STEPS = 40  # the bench piles come to rest on the bare tray
 
 
 def control_trial(
@@ -39,26 +44,44 @@ def control_trial(
     )
     x, y, _, _ = max(shape.boxes, key=lambda box: box[2])
     axis = np.array([1.0, 0.0, 0.0]) if about == "long" else np.array([0.0, 1.0, 0.0])
-    approach = Approach(
-        aim=np.array([x, y, shape.thickness]),
-        rotation=VERTICAL @ axis_angle(axis, np.radians(tilt_deg)),
+    approach = top_down_approach(
+        np.array([x, y, shape.thickness]), VERTICAL @ axis_angle(axis, np.radians(tilt_deg))
+    )
+    noise = rng(0, "grasp", "control", protocol)
+    with bench_world(layout, grasp, gains, noise) as (client, bodies, effector):
+        outcome = pick(effector, protocol, calibration, grasp, approach, client, bodies[0])
+        picked = len(on_pad(client, bodies))
+    failure = "" if picked else outcome["failure"]
+    return {**outcome, "failure": failure, "n_picked": picked}
+
+
+def top_down_approach(aim: np.ndarray, rotation: np.ndarray = VERTICAL) -> Approach:
+    """A bench's known approach: aim `aim` (3,) and frame `rotation` (3, 3), a flat pile."""
+    return Approach(
+        aim=aim,
+        rotation=rotation,
         pose=None,
         standing=False,
         estimated_normal=np.array([0.0, 0.0, 1.0]),
     )
+
+
+@contextmanager
+def bench_world(layout: Layout, grasp: dict, gains, noise) -> Iterator[tuple]:
+    """A bench scene: `layout` on the bare tray, settled, the end effector parked over the pad.
+
+    Yields ``(client, bodies, effector)``; the world is disconnected on exit. Every placement
+    is steel (its instrument's thickness); `noise` is the sensors' random stream.
+    """
     params = RigParams.from_config(grasp["rig"])
     client = new_world(params)
     try:
         bodies, _ = build_world(client, layout)
-        for _ in range(40):
+        for _ in range(SETTLE_STEPS):
             pb.stepSimulation(physicsClientId=client)
-        noise = rng(0, "grasp", "control", protocol)
-        effector = EndEffector(
-            client, params, {bodies[0]: shape.thickness}, gains, noise, PARK, VERTICAL
-        )
-        outcome = pick(effector, protocol, calibration, grasp, approach, client, bodies[0])
-        picked = len(on_pad(client, bodies))
+        steel = {
+            b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
+        }
+        yield client, bodies, EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
     finally:
         pb.disconnect(client)
-    failure = "" if picked else outcome["failure"]
-    return {**outcome, "failure": failure, "n_picked": picked}

@@ -1,13 +1,15 @@
 """Speed of the tray study and of the rig's result-preserving speed-ups, as ratios in one run.
 
-1. The rig, old against new: the smoke profile's grasp_simulate scenes (settle, camera, OLG and
-   RG trials) run in child processes on a baseline commit's ``src/`` and ``conf/``
+1. The rig, old against new: the smoke profile's grasp_simulate scenes (settle, camera, OLG,
+   RG and ARG trials) run in child processes on a baseline commit's ``src/`` and ``conf/``
    (``--baseline``, ``git archive``) and on this checkout, alternately (``--rounds`` of each,
-   so both see the same load), in CPU seconds. Each child also prints a digest of every trial
-   row and trace (floats at 17 digits): equal digests mean the speed-up changed no result.
-2. The tray: one tray cleared under RG for ``--attempts`` attempts, in CPU seconds per attempt
-   and in baseline steps (one physics step of the settled tray with every instrument dynamic,
-   measured in the same run).
+   so both see the same load), in CPU seconds: all of it, the rig loop (``EndEffector.follow``
+   and ``step``) and pybullet's ``stepSimulation`` within it. Each child also prints a digest
+   of every trial row and trace (floats at 17 digits): equal digests mean the speed-up changed
+   no result.
+2. The tray: one tray cleared under RG for ``--attempts`` attempts (0: skip), in CPU seconds
+   per attempt and in baseline steps (one physics step of the settled tray with every
+   instrument dynamic, measured in the same run).
 
 CPU time (``time.process_time``), not wall time: the machine is shared. The rsn imports sit in
 the functions: a child imports the baseline's sources, which have no tray modules. Uses sigma_ref
@@ -53,29 +55,55 @@ def _calibrated(grasp: dict, seed: int):
     return gains, calibrate(params, control, gains, seed, **grasp["calibration"])
 
 
+def _timed(function, spent: list[float], depth: list[int]):
+    # `function` with its CPU time added to spent[0] (outermost calls only: follow calls step).
+    def timed(*args, **kwargs):
+        depth[0] += 1
+        start = time.process_time()
+        try:
+            return function(*args, **kwargs)
+        finally:
+            depth[0] -= 1
+            if depth[0] == 0:
+                spent[0] += time.process_time() - start
+
+    return timed
+
+
 def child() -> None:
-    """Run the smoke profile's scenes; print CPU seconds and the digest of every result."""
+    """Run the smoke profile's scenes; print CPU seconds (all, the rig loop, pybullet's
+    ``stepSimulation`` in it) and the digest of every result."""
+    import pybullet as pb
+
     from rsn.grasp.protocol import run_scene
+    from rsn.grasp.rig import EndEffector
     from rsn.grasp.simulate import scene_specs
 
+    rig, physics = [0.0], [0.0]
+    rig_depth, physics_depth = [0], [0]
+    EndEffector.follow = _timed(EndEffector.follow, rig, rig_depth)
+    EndEffector.step = _timed(EndEffector.step, rig, rig_depth)
+    pb.stepSimulation = _timed(pb.stepSimulation, physics, physics_depth)
     grasp, seed = _grasp_config(["profile=smoke"])
     gains, calibration = _calibrated(grasp, seed)
     start, results = time.process_time(), []
+    rig[0] = physics[0] = 0.0
     for spec in scene_specs(grasp):
         for trace, summary in run_scene(
             spec, grasp["protocols"], grasp, seed, calibration, gains, SIGMA_REF
         ):
             results.append((trace.to_csv(index=False, float_format="%.17g"), summary))
     cpu = time.process_time() - start
-    print(f"{cpu:.3f} {hashlib.sha256(pickle.dumps(results)).hexdigest()[:16]}")
+    digest = hashlib.sha256(pickle.dumps(results)).hexdigest()[:16]
+    print(f"{cpu:.3f} {rig[0]:.3f} {physics[0]:.3f} {digest}")
 
 
-def _run_child(source: Path) -> tuple[float, str]:
+def _run_child(source: Path) -> tuple[float, float, float, str]:
     env = {**os.environ, "PYTHONPATH": str(source)}
     out = subprocess.run(
         [sys.executable, __file__, "--child"], env=env, check=True, capture_output=True, text=True
     ).stdout.split()
-    return float(out[-2]), out[-1]
+    return float(out[-4]), float(out[-3]), float(out[-2]), out[-1]
 
 
 def _tray_cost(attempts: int) -> tuple[float, float, int]:
@@ -112,7 +140,7 @@ def _tray_cost(attempts: int) -> tuple[float, float, int]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
-    parser.add_argument("--baseline", default="e0b04f8", help="commit of the old rig")
+    parser.add_argument("--baseline", default="5166e9c", help="commit of the old rig")
     parser.add_argument("--rounds", type=int, default=2, help="old/new runs of each")
     parser.add_argument("--attempts", type=int, default=6, help="tray attempts timed")
     args = parser.parse_args()
@@ -135,13 +163,20 @@ def main() -> None:
         for _ in range(args.rounds):
             old.append(_run_child(old_source))
             new.append(_run_child(new_source))
-    same = len({digest for _, digest in old + new}) == 1
-    old_cpu, new_cpu = min(c for c, _ in old), min(c for c, _ in new)
+    same = len({run[-1] for run in old + new}) == 1
+    print(f"rig, smoke grasp_simulate scenes, CPU s, best of {args.rounds} (old / new):")
+    for name, column in (("all", 0), ("rig loop", 1), ("its stepSimulation", 2)):
+        old_cpu, new_cpu = min(run[column] for run in old), min(run[column] for run in new)
+        print(f"  {name}: {old_cpu:.2f} / {new_cpu:.2f} = {old_cpu / new_cpu:.2f} x")
+    python_old = min(run[1] - run[2] for run in old)
+    python_new = min(run[1] - run[2] for run in new)
     print(
-        f"rig, smoke grasp_simulate scenes: {args.baseline} {old_cpu:.2f} s CPU, this checkout "
-        f"{new_cpu:.2f} s CPU (best of {args.rounds}): {old_cpu / new_cpu:.2f} x; results "
-        f"{'identical' if same else 'DIFFER'} (digest {old[0][1]} / {new[0][1]})"
+        f"  rig loop without stepSimulation: {python_old:.2f} / {python_new:.2f} = "
+        f"{python_old / python_new:.2f} x"
     )
+    print(f"  results {'identical' if same else 'DIFFER'} (digest {old[0][-1]} / {new[0][-1]})")
+    if args.attempts <= 0:
+        return
     bare, per_attempt, attempts = _tray_cost(args.attempts)
     print(
         f"baseline: one physics step of the settled tray, every instrument dynamic: "

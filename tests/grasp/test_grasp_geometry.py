@@ -11,11 +11,11 @@ from rsn.grasp.geometry import (
     angle_between,
     axis_angle,
     frame_from_axis,
-    interpolate,
     matrix,
     quaternion,
     relative_rotation,
     rotation_vector,
+    slerp,
 )
 from rsn.grasp.rig import EndEffector, RigParams
 
@@ -29,8 +29,8 @@ def test_relative_rotation_composes_exactly_and_its_reverse_does_not(k):
     np.testing.assert_allclose(start @ axis_angle(axis, angle), end, atol=1e-9)
     # Composing on the other side (a world-frame axis used as a body one) misses the target.
     assert not np.allclose(axis_angle(axis, angle) @ start, end, atol=1e-3)
-    np.testing.assert_allclose(interpolate(start, end, 1.0), end, atol=1e-9)
-    np.testing.assert_allclose(interpolate(start, end, 0.0), start, atol=1e-12)
+    np.testing.assert_allclose(slerp(start, end)(1.0), end, atol=1e-9)
+    np.testing.assert_allclose(slerp(start, end)(0.0), start, atol=1e-12)
 
 
 def test_half_turns_quaternions_and_rotation_vectors():

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from rsn.grasp import forces as fz
-from rsn.grasp.geometry import axis_angle, interpolate
+from rsn.grasp.geometry import axis_angle, slerp
 from rsn.grasp.rig import SENSOR_DIRECTIONS, EndEffector
 from rsn.grasp.traces import NORMALISED, RAW
 
@@ -111,10 +111,11 @@ def travel(effector: EndEffector, log: Logger, phase: str, position, rotation, s
     start, start_rotation = effector.position.copy(), effector.rotation.copy()
     position = np.asarray(position, dtype=float)
     reads = max(1, int(np.ceil(seconds * effector.params.guard_hz)))
+    frame = slerp(start_rotation, rotation)
 
     def target(s):
         s = _min_jerk(s)
-        return start + s * (position - start), interpolate(start_rotation, rotation, s)
+        return start + s * (position - start), frame(s)
 
     log.add(phase, effector.follow(target, reads))
 

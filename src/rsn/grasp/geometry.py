@@ -13,6 +13,9 @@ A body-fixed turn (about an axis given in the current frame) composes on the rig
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
+
 import numpy as np
 from scipy.spatial.transform import Rotation
 
@@ -25,15 +28,25 @@ def axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
     ValueError
         A zero `axis` with a nonzero `angle` (no direction to turn about).
     """
+    return _rodrigues(_cross_matrix(axis, angle), angle)
+
+
+def _cross_matrix(axis, angle: float) -> np.ndarray | None:
+    # The unit axis's cross-product matrix K (None: no turn), once per axis.
     axis = np.asarray(axis, dtype=float)
     norm = np.linalg.norm(axis)
     if norm < 1e-12:
         if abs(angle) > 1e-12:
             raise ValueError(f"axis_angle: zero axis for a turn of {angle} rad")
-        return np.eye(3)
+        return None
     x, y, z = axis / norm
-    k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+def _rodrigues(cross: np.ndarray | None, angle: float) -> np.ndarray:
+    if cross is None:
+        return np.eye(3)
+    return np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * cross @ cross
 
 
 def rotation_angle(rotation: np.ndarray) -> float:
@@ -61,17 +74,32 @@ def rotation_vector(rotation: np.ndarray) -> np.ndarray:
     The fast closed form for the small turns of a spring mount (the disc against its wrist);
     :func:`relative_rotation` handles any turn.
     """
-    m = np.asarray(rotation, dtype=float)
-    vee = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]]) / 2
-    sine = float(np.linalg.norm(vee))
-    angle = float(np.arctan2(sine, (np.trace(m) - 1) / 2))
-    return vee if sine < 1e-12 else vee * (angle / sine)
+    return np.array(small_turn(np.asarray(rotation, dtype=float).tolist()))
 
 
-def interpolate(start: np.ndarray, end: np.ndarray, s: float) -> np.ndarray:
-    """The frame a fraction `s` in ``[0, 1]`` of the way from `start` to `end` (slerp)."""
+def small_turn(m: list[list[float]]) -> tuple[float, float, float]:
+    """:func:`rotation_vector` of a nested-list matrix, in Python floats (for the per-step mount).
+
+    Bit-identical to the numpy form: the same elementwise operations, the norm and trace
+    summed left to right as numpy does for three terms.
+    """
+    vee = ((m[2][1] - m[1][2]) / 2, (m[0][2] - m[2][0]) / 2, (m[1][0] - m[0][1]) / 2)
+    sine = math.sqrt(vee[0] * vee[0] + vee[1] * vee[1] + vee[2] * vee[2])
+    if sine < 1e-12:
+        return vee
+    ratio = math.atan2(sine, (m[0][0] + m[1][1] + m[2][2] - 1) / 2) / sine
+    return (vee[0] * ratio, vee[1] * ratio, vee[2] * ratio)
+
+
+def slerp(start: np.ndarray, end: np.ndarray) -> Callable[[float], np.ndarray]:
+    """The frame a fraction ``s`` in ``[0, 1]`` of the way from `start` to `end`, as ``f(s)``.
+
+    The relative rotation is found once: a travel reads its frame at every guard read.
+    """
+    start = np.asarray(start, dtype=float)
     axis, angle = relative_rotation(start, end)
-    return np.asarray(start, dtype=float) @ axis_angle(axis, s * angle)
+    cross = _cross_matrix(axis, angle)
+    return lambda s: start @ _rodrigues(cross, s * angle)
 
 
 def frame_from_axis(axis: np.ndarray, roll_reference: np.ndarray | None = None) -> np.ndarray:
@@ -102,14 +130,19 @@ def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
 
 def matrix(quaternion_xyzw) -> np.ndarray:
     """The rotation matrix ``(3, 3)`` of a pybullet quaternion ``(x, y, z, w)``."""
-    x, y, z, w = np.asarray(quaternion_xyzw, dtype=float) / np.linalg.norm(quaternion_xyzw)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    return np.array(matrix_rows(quaternion_xyzw))
+
+
+def matrix_rows(quaternion_xyzw) -> list[list[float]]:
+    """:func:`matrix` as nested lists of Python floats (bit-identical; for the per-step rig)."""
+    x, y, z, w = (float(q) for q in quaternion_xyzw)
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
+    x, y, z, w = x / norm, y / norm, z / norm, w / norm
+    return [
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ]
 
 
 def angle_between(a: np.ndarray, b: np.ndarray, *, unsigned_axis: bool = False) -> float:

@@ -43,6 +43,9 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from rsn.grasp import vec3 as v3
+from rsn.grasp.vec3 import Vector
+
 GRAVITY = 9.81
 
 
@@ -199,10 +202,11 @@ class Magnet:
                 pull = float(full[hits.bodies == body].sum())
                 self.held[body] = (pb.multiplyTransforms(*inverse, *pose), pull)
 
-    def apply(self, hits, axis: np.ndarray, centre: np.ndarray, time_step: float):
+    def apply(self, hits, axis: Vector, centre: Vector, time_step: float):
         """Pull the parts across a gap, carry the held ones; the reaction ``(force, moment)``
-        on the disc (about `centre`), held parts' weight included."""
-        reaction, moment = np.zeros(3), np.zeros(3)
+        on the disc (about `centre`), held parts' weight included (3-vectors as float tuples,
+        :mod:`rsn.grasp.vec3`: this runs every physics step)."""
+        reaction, moment = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
         dt2 = time_step**2
         for body in self.flux:
             if body in self.held:
@@ -213,18 +217,17 @@ class Magnet:
                 continue
             gap = max(float(hits.gaps[members].min()), 0.0)
             scale = min(1.0, 0.5 * self.mass(body) * gap / dt2 / total)
-            for k in members:
-                force = axis * self._pulls[k] * scale
-                pb.applyExternalForce(
-                    body, -1, force.tolist(), hits.points[k].tolist(), pb.WORLD_FRAME, self.client
-                )
-                reaction -= force
-                moment += np.cross(hits.points[k] - centre, -force)
+            points = hits.points[members].tolist()
+            for pull, point in zip(self._pulls[members].tolist(), points, strict=True):
+                force = (axis[0] * pull * scale, axis[1] * pull * scale, axis[2] * pull * scale)
+                pb.applyExternalForce(body, -1, force, point, pb.WORLD_FRAME, self.client)
+                reaction = v3.sub(reaction, force)
+                moment = v3.add(moment, v3.cross(v3.sub(point, centre), v3.scale(force, -1.0)))
         for body in self.held:
             # What the part asks of the magnet (its weight, inertia and the contacts of what
             # rests on it or presses it) the magnet passes on to the disc.
-            weight = np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
-            reaction += self._loads.get(body, weight)
+            weight = (0.0, 0.0, -GRAVITY * self.mass(body))
+            reaction = v3.add(reaction, self._loads.get(body, weight))
         self._propagate()
         return reaction, moment
 
@@ -234,12 +237,11 @@ class Magnet:
             return
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         velocity, spin = pb.getBaseVelocity(self.disc, physicsClientId=self.client)
-        centre = np.asarray(disc_pose[0])
         for body, (relative, _) in self.held.items():
             position, orientation = pb.multiplyTransforms(*disc_pose, *relative)
             pb.resetBasePositionAndOrientation(body, position, orientation, self.client)
-            linear = np.asarray(velocity) + np.cross(spin, np.asarray(position) - centre)
-            pb.resetBaseVelocity(body, linear.tolist(), spin, physicsClientId=self.client)
+            linear = v3.add(velocity, v3.cross(spin, v3.sub(position, disc_pose[0])))
+            pb.resetBaseVelocity(body, linear, spin, physicsClientId=self.client)
 
     def _propagate(self) -> None:
         # Steel touching a held part is pulled towards it in proportion to its flux.

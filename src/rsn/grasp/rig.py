@@ -34,18 +34,18 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as pb
 
-from rsn.grasp.geometry import matrix, quaternion
-from rsn.grasp.geometry import rotation_vector as small_turn
-from rsn.grasp.magnet import Magnet, MagnetParams
+from rsn.grasp.geometry import matrix, matrix_rows, quaternion
+from rsn.grasp.magnet import GRAVITY, Magnet, MagnetParams
+from rsn.grasp.mount import Mount
+from rsn.grasp.vec3 import Vector, add
 
 SENSORS: tuple[str, ...] = ("up", "down", "left", "right")
 SENSOR_DIRECTIONS = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
-GRAVITY = 9.81
 DISC_GROUP = 4  # collision group of the magnet disc (its own rays skip it)
 SCENE_GROUPS = 1 | 2  # Bullet's default groups of dynamic and static bodies
 RAY_BACKSET = 0.002  # face rays start this far inside the disc, to see touching steel
 MAGNET_EVERY = 2  # the energised magnet's rays are recast every 2nd physics step
-_NONE = (np.zeros(3), np.zeros(3))
+_ZERO = (0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -157,7 +157,7 @@ class EndEffector:
         self.gains, self.noise = np.asarray(gains, dtype=float), noise
         self._points, self._areas = face_elements(params.disc_radius, params.face_rings)
         self._hits: FaceContact | None = None
-        self._loads = np.zeros(4)
+        self._loads = (0.0, 0.0, 0.0, 0.0)
         self.time = 0.0
         self.position = np.asarray(position, dtype=float)
         self.rotation = np.asarray(rotation, dtype=float)
@@ -186,10 +186,7 @@ class EndEffector:
         pb.setCollisionFilterGroupMask(self.body, -1, DISC_GROUP, -1, physicsClientId=client)
         self.magnet = Magnet(client, self.body, params.magnet, self.steel, self._areas)
         self.magnet_on = False
-        # The axial deflection at which the arm yields (a constant of the mount).
-        self._yield_offset = params.wrist_max_force / _static(
-            4 * params.sensor_stiffness, params.disc_mass, params
-        )
+        self._springs = Mount.from_params(params)
 
     # -- state -------------------------------------------------------------------------------
     def actual_face(self) -> tuple[np.ndarray, np.ndarray]:
@@ -202,8 +199,10 @@ class EndEffector:
 
     def face_contact(self) -> FaceContact:
         """Cast the face's rays (first hit only) and return what they see."""
+        return self._cast(*self.actual_face())
+
+    def _cast(self, face: np.ndarray, rotation: np.ndarray) -> FaceContact:
         p = self.params
-        face, rotation = self.actual_face()
         axis = rotation[:, 2]
         starts = face + self._points @ rotation[:, :2].T + axis * RAY_BACKSET
         length = p.magnet.reach + RAY_BACKSET
@@ -220,7 +219,7 @@ class EndEffector:
 
     def loads(self) -> np.ndarray:
         """The four sensors' loads ``(4,)`` (N, compression > 0) at the last physics step."""
-        return self._loads
+        return np.array(self._loads)
 
     def read(self, loads: np.ndarray) -> np.ndarray:
         """Raw readings ``(4,)`` of sensor loads ``(4,)``: gains, preload and read-out noise."""
@@ -228,64 +227,17 @@ class EndEffector:
         return self.gains * (self.params.sensor_preload + loads) + noise
 
     # -- physics -----------------------------------------------------------------------------
-    def _mount(self, known: tuple[np.ndarray, np.ndarray]) -> None:
-        # The sensors' springs and the mount's guide between wrist and disc, per degree of
-        # freedom (axial, tilt, lateral, twist) as implicit spring-dampers (backward Euler on
-        # the spring: a 0.1 kg disc on 16 kN/m springs would ring at 1/240 s steps otherwise).
-        p = self.params
+    def _mount(self, known: tuple[Vector, Vector]) -> None:
+        # The sensors' springs and the mount's guide between wrist and disc (rsn.grasp.mount).
         centre, orientation = pb.getBasePositionAndOrientation(
             self.body, physicsClientId=self.client
         )
         velocity, spin = pb.getBaseVelocity(self.body, physicsClientId=self.client)
-        centre, velocity, spin = np.asarray(centre), np.asarray(velocity), np.asarray(spin)
-        disc = matrix(orientation)
-        axis, half = self.rotation[:, 2], p.disc_thickness / 2
-        anchor = self.position + axis * half
-        k_axial = 4 * p.sensor_stiffness
-        excess = axis @ (centre - anchor) - self._yield_offset
-        if excess > 0:  # the arm yields beyond its force limit
-            anchor = anchor + axis * excess
-        offset = centre - anchor
-        rotation_vector = self.rotation @ small_turn(self.rotation.T @ disc)
-        mass = p.disc_mass
-        tilt_inertia = mass * (3 * p.disc_radius**2 + p.disc_thickness**2) / 12
-        twist_inertia = mass * p.disc_radius**2 / 2
-        along = axis * (axis @ offset), axis * (axis @ velocity)
-        twist = axis * (axis @ rotation_vector), axis * (axis @ spin)
-        # Loads the step knows of (gravity, the magnet's reaction) enter the implicit solve, so
-        # that they deflect the springs by exactly load / stiffness.
-        load = known[0] + np.array([0.0, 0.0, -mass * GRAVITY])
-        moment = known[1]
-        load_along, moment_twist = axis * (axis @ load), axis * (axis @ moment)
-        axial = _implicit(along[0], along[1], k_axial, mass, p, load_along)
-        force = axial + _implicit(
-            offset - along[0], velocity - along[1], p.lateral_stiffness, mass, p, load - load_along
-        )
-        tilt = _implicit(
-            rotation_vector - twist[0],
-            spin - twist[1],
-            p.tilt_stiffness,
-            tilt_inertia,
-            p,
-            moment - moment_twist,
-        )
-        # What the sensors transmit is what they read: the axial force shared evenly, the
-        # tilting moment as a difference across each pair (least-norm split).
-        compression = -float(axial @ axis)
-        m_x, m_y = self.rotation[:, :2].T @ tilt
-        self._loads = compression / 4 + np.array([m_y, -m_y, -m_x, m_x]) / (2 * p.sensor_radius)
-        torque = tilt + _implicit(
-            twist[0],
-            twist[1],
-            p.lateral_stiffness * p.disc_radius**2,
-            twist_inertia,
-            p,
-            moment_twist,
-        )
-        pb.applyExternalForce(
-            self.body, -1, force.tolist(), centre.tolist(), pb.WORLD_FRAME, self.client
-        )
-        pb.applyExternalTorque(self.body, -1, torque.tolist(), pb.WORLD_FRAME, self.client)
+        disc = (centre, matrix_rows(orientation), velocity, spin)
+        wrist = (self.position, self.rotation)
+        force, torque, self._loads = self._springs.solve(wrist, disc, known)
+        pb.applyExternalForce(self.body, -1, force, centre, pb.WORLD_FRAME, self.client)
+        pb.applyExternalTorque(self.body, -1, torque, pb.WORLD_FRAME, self.client)
 
     @property
     def magnet_on(self) -> bool:
@@ -298,16 +250,22 @@ class EndEffector:
         if not value:
             self.magnet.release()
 
-    def _pull(self, recast: bool) -> tuple[np.ndarray, np.ndarray]:
-        face, rotation = self.actual_face()
-        axis = rotation[:, 2]
+    def _pull(self, recast: bool) -> tuple[Vector, Vector]:
+        # actual_face and its inverse, in floats (rsn.grasp.vec3): the disc's centre as the
+        # face position plus half the thickness, rounded as before.
+        centre, orientation = pb.getBasePositionAndOrientation(
+            self.body, physicsClientId=self.client
+        )
+        rows, thickness = matrix_rows(orientation), self.params.disc_thickness
+        axis = (rows[0][2], rows[1][2], rows[2][2])
+        face = tuple(c - a * thickness / 2 for c, a in zip(centre, axis, strict=True))
         if recast or self._hits is None:
-            self._hits = self.face_contact()
-            self.magnet.update(self._hits, axis, self.params.time_step * MAGNET_EVERY)
-        centre = face + axis * self.params.disc_thickness / 2
+            self._hits = self._cast(np.array(face), np.array(rows))
+            self.magnet.update(self._hits, np.array(axis), self.params.time_step * MAGNET_EVERY)
+        centre = tuple(f + a * thickness / 2 for f, a in zip(face, axis, strict=True))
         return self.magnet.apply(self._hits, axis, centre, self.params.time_step)
 
-    def _contact_wrench(self) -> tuple[np.ndarray, np.ndarray]:
+    def _contact_wrench(self) -> tuple[Vector, Vector]:
         # The last step's contact forces on the disc and their moment about its centre: a
         # load the mount's implicit step knows of, so that the springs meet a contact with
         # their own stiffness (unknown, it would see one softened by the step, many times over).
@@ -315,7 +273,7 @@ class EndEffector:
         # cost of small arrays: this runs every physics step).
         contacts = pb.getContactPoints(bodyA=self.body, physicsClientId=self.client)
         if not contacts:
-            return np.zeros(3), np.zeros(3)
+            return _ZERO, _ZERO
         cx, cy, cz = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)[0]
         fx = fy = fz = mx = my = mz = 0.0
         for c in contacts:
@@ -332,30 +290,30 @@ class EndEffector:
                 my + (r2 * f0 - r0 * f2),
                 mz + (r0 * f1 - r1 * f0),
             )
-        return np.array([fx, fy, fz]), np.array([mx, my, mz])
+        return (fx, fy, fz), (mx, my, mz)
 
-    def _react(self, force: np.ndarray, moment: np.ndarray) -> None:
+    def _react(self, force: Vector, moment: Vector) -> None:
         # The magnet's reaction (its pulls, the held parts' weight) acts on the disc: unlike
         # gravity and contacts, pybullet does not apply it by itself.
         centre, _ = pb.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
-        pb.applyExternalForce(self.body, -1, force.tolist(), centre, pb.WORLD_FRAME, self.client)
-        pb.applyExternalTorque(self.body, -1, moment.tolist(), pb.WORLD_FRAME, self.client)
+        pb.applyExternalForce(self.body, -1, force, centre, pb.WORLD_FRAME, self.client)
+        pb.applyExternalTorque(self.body, -1, moment, pb.WORLD_FRAME, self.client)
 
     def step(self, steps: int) -> np.ndarray:
         """Advance `steps` physics steps at the current wrist pose; mean sensor loads ``(4,)``."""
-        total = np.zeros(4)
+        total = (0.0, 0.0, 0.0, 0.0)
         for k in range(steps):
             force, moment = self._contact_wrench()
             if self.magnet_on:
                 pull, pull_moment = self._pull(recast=k % MAGNET_EVERY == 0)
-                force, moment = force + pull, moment + pull_moment
+                force, moment = add(force, pull), add(moment, pull_moment)
                 self._react(pull, pull_moment)
             self._mount((force, moment))
             self.magnet.carry()
             pb.stepSimulation(physicsClientId=self.client)
-            total += self.loads()
+            total = tuple(t + load for t, load in zip(total, self._loads, strict=True))
         self.time += steps * self.params.time_step
-        return total / steps
+        return np.array(total) / steps
 
     def follow(
         self, target: Callable[[float], tuple[np.ndarray, np.ndarray]], reads: int
@@ -370,23 +328,3 @@ class EndEffector:
             loads = self.step(self.params.steps_per_read)
             out.append((self.time, loads))
         return out
-
-
-def _implicit(displacement, velocity, stiffness, inertia, params: RigParams, known) -> np.ndarray:
-    # Force (or torque) of a spring-damper on one degree of freedom over the next step, from
-    # the velocity it leaves (backward Euler, with the step's known load): stable at any
-    # stiffness, exact in statics under known loads.
-    dt = params.time_step
-    damping = 2 * params.mount_damping * np.sqrt(stiffness * inertia)
-    after = (velocity + dt * (known - stiffness * displacement) / inertia) / (
-        1 + dt * (stiffness * dt + damping) / inertia
-    )
-    return inertia * (after - velocity) / dt - known
-
-
-def _static(stiffness: float, inertia: float, params: RigParams) -> float:
-    # The static stiffness of an implicit spring-damper against a load it does not know of
-    # (a contact): the step's backward-Euler division softens it.
-    dt = params.time_step
-    damping = 2 * params.mount_damping * np.sqrt(stiffness * inertia)
-    return stiffness / (1 + dt * (stiffness * dt + damping) / inertia)

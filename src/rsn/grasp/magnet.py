@@ -38,6 +38,7 @@ saturating at 1.2 T, so a 1.5 mm scalpel is not yet saturated; a thinner part wo
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -148,7 +149,7 @@ class Magnet:
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
         self._loads: dict[int, np.ndarray] = {}
-        self._velocity = np.zeros(3)
+        self._velocity = (0.0, 0.0, 0.0)
 
     @property
     def current(self) -> float:
@@ -172,24 +173,26 @@ class Magnet:
         """Switch off: let go of every held part."""
         self.held, self.flux, self._loads = {}, {}, {}
 
-    def update(self, hits, axis: np.ndarray, time_step: float) -> None:
+    def update(self, hits, axis: Vector, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
         # Held parts keep the pull they seated with at full current (`held` values), so a
-        # change of current acts on them at once.
+        # change of current acts on them at once. Loads in float 3-vectors (rsn.grasp.vec3).
         full, self.flux = element_pulls(hits.gaps, self.areas, hits.bodies, self.steel, self.params)
         self._pulls = full * self._scale
-        velocity = np.asarray(pb.getBaseVelocity(self.disc, physicsClientId=self.client)[0])
-        acceleration, self._velocity = (velocity - self._velocity) / time_step, velocity
+        velocity = pb.getBaseVelocity(self.disc, physicsClientId=self.client)[0]
+        acceleration = tuple(change / time_step for change in v3.sub(velocity, self._velocity))
+        self._velocity = velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         inverse = pb.invertTransform(*disc_pose)
         self._loads = {}
         for body, (_, pull) in list(self.held.items()):
-            load = self.mass(body) * (np.array([0.0, 0.0, -GRAVITY]) - acceleration)
+            load = v3.scale(v3.sub((0.0, 0.0, -GRAVITY), acceleration), self.mass(body))
             for contact in pb.getContactPoints(bodyA=body, physicsClientId=self.client):
                 if contact[2] != self.disc:
-                    load = load + contact[9] * np.asarray(contact[7])
-            normal = -float(load @ axis)  # pulling the part off the face
-            shear = float(np.linalg.norm(load - axis * (load @ axis)))
+                    load = v3.add(load, v3.scale(contact[7], contact[9]))
+            normal = -v3.dot(load, axis)  # pulling the part off the face
+            across = v3.sub(load, v3.along(axis, load))
+            shear = math.sqrt(v3.dot(across, across))
             pull = pull * self._scale
             if normal > pull or shear > self.params.friction * pull:
                 del self.held[body]

@@ -54,9 +54,11 @@ class Spring:
         statics under known loads.
         """
         dt, k, m, divisor = self.time_step, self.stiffness, self.inertia, self.divisor
-        return tuple(
-            m * ((v + dt * (q - k * x) / m) / divisor - v) / dt - q
-            for x, v, q in zip(displacement, velocity, known, strict=True)
+        (x0, x1, x2), (v0, v1, v2), (q0, q1, q2) = displacement, velocity, known
+        return (
+            m * ((v0 + dt * (q0 - k * x0) / m) / divisor - v0) / dt - q0,
+            m * ((v1 + dt * (q1 - k * x1) / m) / divisor - v1) / dt - q1,
+            m * ((v2 + dt * (q2 - k * x2) / m) / divisor - v2) / dt - q2,
         )
 
 

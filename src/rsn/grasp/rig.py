@@ -261,7 +261,7 @@ class EndEffector:
         face = tuple(c - a * thickness / 2 for c, a in zip(centre, axis, strict=True))
         if recast or self._hits is None:
             self._hits = self._cast(np.array(face), np.array(rows))
-            self.magnet.update(self._hits, np.array(axis), self.params.time_step * MAGNET_EVERY)
+            self.magnet.update(self._hits, axis, self.params.time_step * MAGNET_EVERY)
         centre = tuple(f + a * thickness / 2 for f, a in zip(face, axis, strict=True))
         return self.magnet.apply(self._hits, axis, centre, self.params.time_step)
 
@@ -301,7 +301,7 @@ class EndEffector:
 
     def step(self, steps: int) -> np.ndarray:
         """Advance `steps` physics steps at the current wrist pose; mean sensor loads ``(4,)``."""
-        total = (0.0, 0.0, 0.0, 0.0)
+        up = down = left = right = 0.0
         for k in range(steps):
             force, moment = self._contact_wrench()
             if self.magnet_on:
@@ -311,9 +311,11 @@ class EndEffector:
             self._mount((force, moment))
             self.magnet.carry()
             pb.stepSimulation(physicsClientId=self.client)
-            total = tuple(t + load for t, load in zip(total, self._loads, strict=True))
+            loads = self._loads
+            up, down = up + loads[0], down + loads[1]
+            left, right = left + loads[2], right + loads[3]
         self.time += steps * self.params.time_step
-        return np.array(total) / steps
+        return np.array([up, down, left, right]) / steps
 
     def follow(
         self, target: Callable[[float], tuple[np.ndarray, np.ndarray]], reads: int

@@ -7,13 +7,14 @@
    and ``step``) and pybullet's ``stepSimulation`` within it. Each child also prints a digest
    of every trial row and trace (floats at 17 digits): equal digests mean the speed-up changed
    no result.
-2. The tray: one tray cleared under RG for ``--attempts`` attempts (0: skip), in CPU seconds
-   per attempt and in baseline steps (one physics step of the settled tray with every
-   instrument dynamic, measured in the same run).
+2. The tray, old against new in the same way: one tray cleared under RG for ``--attempts``
+   attempts (0: skip), in CPU seconds per attempt, with the digest of its attempt rows; and
+   per attempt in baseline steps (one physics step of the settled tray with every instrument
+   dynamic, measured in the same run).
 
 CPU time (``time.process_time``), not wall time: the machine is shared. The rsn imports sit in
-the functions: a child imports the baseline's sources, which have no tray modules. Uses sigma_ref
-0.0082 (speed barely depends on it).
+the functions: a child imports the baseline's sources. Uses sigma_ref 0.0082 (speed barely
+depends on it).
 """
 
 from __future__ import annotations
@@ -70,84 +71,130 @@ def _timed(function, spent: list[float], depth: list[int]):
     return timed
 
 
-def child() -> None:
-    """Run the smoke profile's scenes; print CPU seconds (all, the rig loop, pybullet's
-    ``stepSimulation`` in it) and the digest of every result."""
+def child(kind: str, attempts: int) -> None:
+    """Run the smoke profile's scenes (`kind` "scenes") or one tray under RG ("tray"); print
+    CPU seconds (all, the rig loop, pybullet's ``stepSimulation`` in it), the results' count
+    and the digest of every result."""
     import pybullet as pb
 
-    from rsn.grasp.protocol import run_scene
     from rsn.grasp.rig import EndEffector
-    from rsn.grasp.simulate import scene_specs
 
     rig, physics = [0.0], [0.0]
     rig_depth, physics_depth = [0], [0]
     EndEffector.follow = _timed(EndEffector.follow, rig, rig_depth)
     EndEffector.step = _timed(EndEffector.step, rig, rig_depth)
     pb.stepSimulation = _timed(pb.stepSimulation, physics, physics_depth)
+    start = time.process_time()
+    results = _scenes() if kind == "scenes" else _tray(attempts)
+    cpu = time.process_time() - start
+    digest = hashlib.sha256(pickle.dumps(results)).hexdigest()[:16]
+    print(f"{cpu:.3f} {rig[0]:.3f} {physics[0]:.3f} {len(results)} {digest}")
+
+
+def _scenes() -> list:
+    from rsn.grasp.protocol import run_scene
+    from rsn.grasp.simulate import scene_specs
+
     grasp, seed = _grasp_config(["profile=smoke"])
     gains, calibration = _calibrated(grasp, seed)
-    start, results = time.process_time(), []
-    rig[0] = physics[0] = 0.0
+    results = []
     for spec in scene_specs(grasp):
         for trace, summary in run_scene(
             spec, grasp["protocols"], grasp, seed, calibration, gains, SIGMA_REF
         ):
             results.append((trace.to_csv(index=False, float_format="%.17g"), summary))
-    cpu = time.process_time() - start
-    digest = hashlib.sha256(pickle.dumps(results)).hexdigest()[:16]
-    print(f"{cpu:.3f} {rig[0]:.3f} {physics[0]:.3f} {digest}")
+    return results
 
 
-def _run_child(source: Path) -> tuple[float, float, float, str]:
-    env = {**os.environ, "PYTHONPATH": str(source)}
-    out = subprocess.run(
-        [sys.executable, __file__, "--child"], env=env, check=True, capture_output=True, text=True
-    ).stdout.split()
-    return float(out[-4]), float(out[-3]), float(out[-2]), out[-1]
-
-
-def _tray_cost(attempts: int) -> tuple[float, float, int]:
+def _tray_setup(attempts: int):
     import pybullet as pb
 
     from rsn.grasp.rig import RigParams, new_world
-    from rsn.grasp.scene import build_world
-    from rsn.grasp.tray_clear import clear_tray
     from rsn.grasp.tray_scene import settled_tray
 
     grasp, seed = _grasp_config([f"grasp.tray.attempts_per_instrument={attempts / 31}"])
-    gains, calibration = _calibrated(grasp, seed)
     params = RigParams.from_config(grasp["rig"])
     client = new_world(params)
     try:
         tray = settled_tray(client, 0, seed, standing_fraction=0.4, settle_steps=120)
     finally:
         pb.disconnect(client)
+    return grasp, seed, params, tray
+
+
+def _tray(attempts: int) -> list:
+    from rsn.grasp.tray_clear import clear_tray
+
+    grasp, seed, _, tray = _tray_setup(attempts)
+    gains, calibration = _calibrated(grasp, seed)
+    rows, _ = clear_tray(tray, "rg", grasp, seed, calibration, gains, SIGMA_REF)
+    return rows
+
+
+def _run_child(source: Path, kind: str, attempts: int) -> tuple[float, float, float, int, str]:
+    env = {**os.environ, "PYTHONPATH": str(source)}
+    out = subprocess.run(
+        [sys.executable, __file__, "--child", kind, "--attempts", str(attempts)],
+        env=env,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.split()
+    return float(out[-5]), float(out[-4]), float(out[-3]), int(out[-2]), out[-1]
+
+
+def _bare_step(attempts: int) -> float:
+    # CPU seconds of one physics step of the settled tray, every instrument dynamic.
+    import pybullet as pb
+
+    from rsn.grasp.rig import new_world
+    from rsn.grasp.scene import build_world
+
+    _, _, params, tray = _tray_setup(attempts)
     client = new_world(params)
     try:
         build_world(client, tray.layout, poses=tray.poses)
         start = time.process_time()
         for _ in range(480):
             pb.stepSimulation(physicsClientId=client)
-        bare = (time.process_time() - start) / 480
+        return (time.process_time() - start) / 480
     finally:
         pb.disconnect(client)
-    start = time.process_time()
-    rows, _ = clear_tray(tray, "rg", grasp, seed, calibration, gains, SIGMA_REF)
-    per_attempt = (time.process_time() - start) / len(rows)
-    return bare, per_attempt, len(rows)
+
+
+def _compare(label: str, old: list, new: list, *, per_result: bool) -> None:
+    # Best-of CPU per column (per result: per tray attempt), old against new, and whether
+    # every digest agrees.
+    divisor = new[0][3] if per_result else 1
+    print(f"{label}, CPU s{' per attempt' if per_result else ''}, best of {len(old)} (old / new):")
+    columns = {"all": 0, "rig loop": 1, "its stepSimulation": 2}
+    for name, column in columns.items():
+        old_cpu = min(run[column] for run in old) / divisor
+        new_cpu = min(run[column] for run in new) / divisor
+        print(f"  {name}: {old_cpu:.3f} / {new_cpu:.3f} = {old_cpu / new_cpu:.2f} x")
+    python_old = min(run[1] - run[2] for run in old)
+    python_new = min(run[1] - run[2] for run in new)
+    print(
+        f"  rig loop without stepSimulation: {python_old:.2f} / {python_new:.2f} s in all = "
+        f"{python_old / python_new:.2f} x"
+    )
+    same = len({run[-1] for run in old + new}) == 1
+    print(f"  results {'identical' if same else 'DIFFER'} (digest {old[0][-1]} / {new[0][-1]})")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    parser.add_argument("--child", choices=["scenes", "tray"], help=argparse.SUPPRESS)
     parser.add_argument("--baseline", default="5166e9c", help="commit of the old rig")
     parser.add_argument("--rounds", type=int, default=2, help="old/new runs of each")
-    parser.add_argument("--attempts", type=int, default=6, help="tray attempts timed")
+    parser.add_argument("--attempts", type=int, default=6, help="tray attempts timed (0: none)")
     args = parser.parse_args()
     if args.child:
-        child()
+        child(args.child, args.attempts)
         return
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}")
+    kinds = ["scenes"] + (["tray"] if args.attempts > 0 else [])
+    runs: dict[str, tuple[list, list]] = {kind: ([], []) for kind in kinds}
     with tempfile.TemporaryDirectory() as folder:
         archive = Path(folder) / "baseline.tar"
         with archive.open("wb") as out:
@@ -159,33 +206,20 @@ def main() -> None:
         with tarfile.open(archive) as tar:
             tar.extractall(folder, filter="data")
         old_source, new_source = Path(folder) / "src", ROOT / "src"
-        old, new = [], []
         for _ in range(args.rounds):
-            old.append(_run_child(old_source))
-            new.append(_run_child(new_source))
-    same = len({run[-1] for run in old + new}) == 1
-    print(f"rig, smoke grasp_simulate scenes, CPU s, best of {args.rounds} (old / new):")
-    for name, column in (("all", 0), ("rig loop", 1), ("its stepSimulation", 2)):
-        old_cpu, new_cpu = min(run[column] for run in old), min(run[column] for run in new)
-        print(f"  {name}: {old_cpu:.2f} / {new_cpu:.2f} = {old_cpu / new_cpu:.2f} x")
-    python_old = min(run[1] - run[2] for run in old)
-    python_new = min(run[1] - run[2] for run in new)
-    print(
-        f"  rig loop without stepSimulation: {python_old:.2f} / {python_new:.2f} = "
-        f"{python_old / python_new:.2f} x"
-    )
-    print(f"  results {'identical' if same else 'DIFFER'} (digest {old[0][-1]} / {new[0][-1]})")
-    if args.attempts <= 0:
-        return
-    bare, per_attempt, attempts = _tray_cost(args.attempts)
-    print(
-        f"baseline: one physics step of the settled tray, every instrument dynamic: "
-        f"{bare * 1e3:.2f} ms CPU"
-    )
-    print(
-        f"tray, RG, {attempts} attempts: {per_attempt:.2f} s CPU per attempt = "
-        f"{per_attempt / bare:.0f} baseline steps; load average {os.getloadavg()[0]:.1f}"
-    )
+            for kind, (old, new) in runs.items():
+                old.append(_run_child(old_source, kind, args.attempts))
+                new.append(_run_child(new_source, kind, args.attempts))
+    _compare("rig, smoke grasp_simulate scenes", *runs["scenes"], per_result=False)
+    if "tray" in runs:
+        _compare(f"tray, RG, {runs['tray'][1][0][3]} attempts", *runs["tray"], per_result=True)
+        bare = _bare_step(args.attempts)
+        per_attempt = min(run[0] for run in runs["tray"][1]) / runs["tray"][1][0][3]
+        print(
+            f"baseline: one physics step of the settled tray, every instrument dynamic: "
+            f"{bare * 1e3:.2f} ms CPU; an attempt (new) = {per_attempt / bare:.0f} baseline steps"
+        )
+    print(f"load average {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

@@ -95,6 +95,8 @@ def element_pulls(
     gaps, areas, parts = np.asarray(gaps, float), np.asarray(areas, float), np.asarray(parts)
     density = np.zeros(len(gaps))
     steel = np.array([part in thickness for part in parts.tolist()], dtype=bool)
+    if not steel.any():  # the common case, nothing in reach: no pull (and no numpy on none)
+        return np.zeros(len(gaps)), {}
     density[steel] = 1.0 / (1.0 + np.maximum(gaps[steel], 0.0) / params.gap_scale)
     flux: dict[int, float] = {}
     for part in np.unique(parts[steel]).tolist():

@@ -212,10 +212,11 @@ class EndEffector:
             collisionFilterMask=SCENE_GROUPS,
             physicsClientId=self.client,
         )
-        bodies = np.array([hit[0] for hit in hits])
-        gaps = np.array([hit[2] * length - RAY_BACKSET for hit in hits])
+        bodies, _, fractions, points, _ = zip(*hits, strict=True)
+        bodies = np.array(bodies)
+        gaps = np.array(fractions) * length - RAY_BACKSET
         gaps[bodies < 0] = np.inf
-        return FaceContact(bodies, gaps, np.array([hit[3] for hit in hits]))
+        return FaceContact(bodies, gaps, np.array(points))
 
     def loads(self) -> np.ndarray:
         """The four sensors' loads ``(4,)`` (N, compression > 0) at the last physics step."""

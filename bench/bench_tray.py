@@ -163,21 +163,30 @@ def _bare_step(attempts: int) -> float:
 
 
 def _compare(label: str, old: list, new: list, *, per_result: bool) -> None:
-    # Best-of CPU per column (per result: per tray attempt), old against new, and whether
-    # every digest agrees.
+    # The fastest run of each side (CPU per tray attempt with `per_result`), old against new,
+    # also in units of the same run's stepSimulation time (the same code on both sides, so a
+    # measure of the load the run saw); and whether every digest agrees.
     divisor = new[0][3] if per_result else 1
-    print(f"{label}, CPU s{' per attempt' if per_result else ''}, best of {len(old)} (old / new):")
-    columns = {"all": 0, "rig loop": 1, "its stepSimulation": 2}
-    for name, column in columns.items():
-        old_cpu = min(run[column] for run in old) / divisor
-        new_cpu = min(run[column] for run in new) / divisor
-        print(f"  {name}: {old_cpu:.3f} / {new_cpu:.3f} = {old_cpu / new_cpu:.2f} x")
-    python_old = min(run[1] - run[2] for run in old)
-    python_new = min(run[1] - run[2] for run in new)
-    print(
-        f"  rig loop without stepSimulation: {python_old:.2f} / {python_new:.2f} s in all = "
-        f"{python_old / python_new:.2f} x"
+    (old_all, old_rig, old_physics, *_), (new_all, new_rig, new_physics, *_) = (
+        min(runs, key=lambda run: run[0]) for runs in (old, new)
     )
+    unit = " per attempt" if per_result else ""
+    print(f"{label}, CPU s{unit}, fastest of {len(old)} (old / new):")
+    for name, before, after in (
+        ("all", old_all, new_all),
+        ("rig loop", old_rig, new_rig),
+        ("its stepSimulation", old_physics, new_physics),
+        ("rig loop without stepSimulation", old_rig - old_physics, new_rig - new_physics),
+    ):
+        print(f"  {name}: {before / divisor:.3f} / {after / divisor:.3f} = {before / after:.2f} x")
+    for name, before, after in (
+        ("rig loop", old_rig / old_physics, new_rig / new_physics),
+        ("without it", old_rig / old_physics - 1, new_rig / new_physics - 1),
+    ):
+        print(
+            f"  {name}, in its stepSimulation times: {before:.2f} / {after:.2f} = "
+            f"{before / after:.2f} x"
+        )
     same = len({run[-1] for run in old + new}) == 1
     print(f"  results {'identical' if same else 'DIFFER'} (digest {old[0][-1]} / {new[0][-1]})")
 

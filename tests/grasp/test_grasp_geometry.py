@@ -41,7 +41,8 @@ def test_half_turns_quaternions_and_rotation_vectors():
     for frame in FRAMES:
         np.testing.assert_allclose(matrix(quaternion(frame)), frame, atol=1e-9)
     small = axis_angle(np.array([1.0, 2.0, -1.0]), 0.3)
-    np.testing.assert_allclose(rotation_vector(small), np.array([1, 2, -1]) / np.sqrt(6) * 0.3)
+    expected = np.array([1, 2, -1]) / np.sqrt(6) * 0.3
+    np.testing.assert_allclose(rotation_vector(small.tolist()), expected)
     frame = frame_from_axis(np.array([0.0, 1.0, 1.0]))
     np.testing.assert_allclose(frame @ frame.T, np.eye(3), atol=1e-12)
     assert angle_between(frame[:, 2], np.array([0.0, 0.0, -1.0]), unsigned_axis=True) == (

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rsn.grasp import vec3
-from rsn.grasp.geometry import axis_angle, matrix_rows, small_turn
+from rsn.grasp.geometry import axis_angle, matrix_rows, rotation_vector
 from rsn.grasp.mount import Mount, Spring
 from rsn.grasp.rig import RigParams
 
@@ -29,7 +29,7 @@ def test_vec3_rounds_as_numpy_on_3_vectors():
         assert vec3.along(tuple(axis.tolist()), y.tolist()) == tuple((axis * (axis @ y)).tolist())
 
 
-def test_matrix_rows_and_small_turn_round_as_their_numpy_forms():
+def test_matrix_rows_and_rotation_vector_round_as_their_numpy_forms():
     rng = np.random.default_rng(3)
     for quaternion in rng.standard_normal((500, 4)):
         x, y, z, w = quaternion / np.linalg.norm(quaternion)
@@ -44,8 +44,8 @@ def test_matrix_rows_and_small_turn_round_as_their_numpy_forms():
         vee = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]]) / 2
         sine = float(np.linalg.norm(vee))
         expected = vee * (float(np.arctan2(sine, (np.trace(m) - 1) / 2)) / sine)
-        assert small_turn(m.tolist()) == tuple(expected.tolist())
-        np.testing.assert_allclose(small_turn(m.tolist()), axis / np.linalg.norm(axis) * angle)
+        assert rotation_vector(m.tolist()) == tuple(expected.tolist())
+        np.testing.assert_allclose(rotation_vector(m.tolist()), axis / np.linalg.norm(axis) * angle)
 
 
 def test_an_implicit_spring_meets_a_known_load_exactly_in_statics():

@@ -68,20 +68,12 @@ def relative_rotation(start: np.ndarray, end: np.ndarray) -> tuple[np.ndarray, f
     return vector / angle, angle
 
 
-def rotation_vector(rotation: np.ndarray) -> np.ndarray:
-    """The rotation vector ``(3,)`` (axis times angle) of a rotation by less than a half turn.
+def rotation_vector(m: list[list[float]]) -> tuple[float, float, float]:
+    """The rotation vector (axis times angle) of a rotation by less than a half turn.
 
-    The fast closed form for the small turns of a spring mount (the disc against its wrist);
-    :func:`relative_rotation` handles any turn.
-    """
-    return np.array(small_turn(np.asarray(rotation, dtype=float).tolist()))
-
-
-def small_turn(m: list[list[float]]) -> tuple[float, float, float]:
-    """:func:`rotation_vector` of a nested-list matrix, in Python floats (for the per-step mount).
-
-    Bit-identical to the numpy form: the same elementwise operations, the norm and trace
-    summed left to right as numpy does for three terms.
+    The fast closed form for the small turns of a spring mount (the disc against its wrist),
+    on a matrix ``(3, 3)`` as nested lists of floats (``array.tolist()``), in Python floats:
+    it runs every physics step. :func:`relative_rotation` handles any turn.
     """
     vee = ((m[2][1] - m[1][2]) / 2, (m[0][2] - m[2][0]) / 2, (m[1][0] - m[0][1]) / 2)
     sine = math.sqrt(vee[0] * vee[0] + vee[1] * vee[1] + vee[2] * vee[2])

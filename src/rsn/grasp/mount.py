@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rsn.grasp.geometry import small_turn
+from rsn.grasp.geometry import rotation_vector
 from rsn.grasp.magnet import GRAVITY
 from rsn.grasp.vec3 import Vector, add, along, dot, scale, sub
 
@@ -133,10 +133,10 @@ class Mount:
         if excess > 0:  # the arm yields beyond its force limit
             anchor = add(anchor, scale(axis, excess))
         offset = sub(centre, anchor)
-        turn = small_turn((rotation.T @ np.array(frame)).tolist())
-        rotation_vector = tuple((rotation @ np.array(turn)).tolist())
+        turn = rotation_vector((rotation.T @ np.array(frame)).tolist())
+        spring_turn = tuple((rotation @ np.array(turn)).tolist())
         offset_along, velocity_along = along(axis, offset), along(axis, velocity)
-        turn_twist, spin_twist = along(axis, rotation_vector), along(axis, spin)
+        turn_twist, spin_twist = along(axis, spring_turn), along(axis, spin)
         load = (known[0][0] + 0.0, known[0][1] + 0.0, known[0][2] + -self.weight)
         moment = known[1]
         load_along, moment_twist = along(axis, load), along(axis, moment)
@@ -148,7 +148,7 @@ class Mount:
             ),
         )
         tilt = self.tilt.force(
-            sub(rotation_vector, turn_twist), sub(spin, spin_twist), sub(moment, moment_twist)
+            sub(spring_turn, turn_twist), sub(spin, spin_twist), sub(moment, moment_twist)
         )
         # What the sensors transmit is what they read: the axial force shared evenly, the
         # tilting moment as a difference across each pair (least-norm split).

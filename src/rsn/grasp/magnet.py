@@ -150,7 +150,7 @@ class Magnet:
         self.flux: dict[int, float] = {}
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
-        self._loads: dict[int, np.ndarray] = {}
+        self._loads: dict[int, Vector] = {}
         self._velocity = (0.0, 0.0, 0.0)
 
     @property

@@ -99,7 +99,7 @@ def element_pulls(
         return np.zeros(len(gaps)), {}
     density[steel] = 1.0 / (1.0 + np.maximum(gaps[steel], 0.0) / params.gap_scale)
     flux: dict[int, float] = {}
-    for part in np.unique(parts[steel]).tolist():
+    for part in sorted(set(parts[steel].tolist())):  # np.unique's order, cheaper on few
         members = parts == part
         wanted = float(np.sum(density[members] * areas[members]))
         capacity = min(1.0, thickness[part] / params.saturation_thickness)
@@ -200,8 +200,7 @@ class Magnet:
                 del self.held[body]
             else:
                 self._loads[body] = load
-        seated = np.unique(hits.bodies[hits.gaps <= self.SEATED_GAP])
-        for body in seated.tolist():
+        for body in sorted(set(hits.bodies[hits.gaps <= self.SEATED_GAP].tolist())):
             if body in self.steel and body not in self.held:
                 pose = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
                 pull = float(full[hits.bodies == body].sum())

@@ -12,7 +12,7 @@ from rsn.grasp.adaptive import AdaptiveParams, held_load
 from rsn.grasp.adaptive_bench import CASES, BenchCase, adaptive_bench, bench_trial
 from rsn.grasp.calibration import VERTICAL
 from rsn.grasp.comparison import paired_comparison
-from rsn.grasp.control import Logger, hold
+from rsn.grasp.control import Logger, hold, travel
 from rsn.grasp.forces import Calibration
 from rsn.grasp.magnet import GRAVITY
 from rsn.grasp.outcomes import trial_outcomes
@@ -72,6 +72,60 @@ def test_a_held_part_lets_go_where_the_square_of_the_current_meets_its_weight(
         pb.disconnect(client)
     with pytest.raises(ValueError, match="current share"):
         effector.magnet.current = 1.5
+
+
+def test_flux_propagation_pulls_a_touching_part_with_its_rated_force_and_no_more(
+    rig_grasp, rig_calibration
+):
+    # Two scalpels stacked on the tray, the face seated on the top one. The one beneath is
+    # pulled towards it with propagation_force x flux share in all, over however many contact
+    # points the solver gives the touch (10 here), not that force at each point: at ten times
+    # its rating it was drawn up through the held scalpel onto the face and held there.
+    # Lifted, the magnet holds the top one alone, and the sensors weigh one scalpel.
+    gains, calibration = rig_calibration
+    params = RigParams.from_config(rig_grasp["rig"])
+    client = new_world(params)
+    try:
+        thick = 0.0015
+        layout = Layout(
+            [
+                Placement("scalpel", (0.0, 0.0, thick / 2 + 0.0001), (0, 0, 0, 1), 0),
+                Placement("scalpel", (0.0, 0.0, 1.5 * thick + 0.0002), (0, 0, 0, 1), 0),
+            ],
+            1,
+            0,
+            False,
+        )
+        (lower, upper), _ = build_world(client, layout)
+        for _ in range(40):
+            pb.stepSimulation(physicsClientId=client)
+        top = pb.getBasePositionAndOrientation(upper, physicsClientId=client)[0][2] + thick / 2
+        effector = EndEffector(
+            client,
+            params,
+            {lower: thick, upper: thick},
+            gains,
+            rng(0, "test"),
+            np.array([-0.02, 0.0, top + 0.0001]),
+            VERTICAL,
+        )
+        log = Logger(effector, calibration, {})
+        effector.magnet_on = True
+        hold(effector, log, "grasp", 0.1)
+        magnet = effector.magnet
+        assert list(magnet.held) == [upper]
+        pulls = [force for part, _, force in magnet.attractions if part == lower]
+        assert len(pulls) > 1
+        rated = params.magnet.propagation_force * magnet.flux[upper]
+        assert sum(np.linalg.norm(force) for force in pulls) == pytest.approx(rated, rel=1e-9)
+        travel(effector, log, "lift", effector.position + np.array([0.0, 0.0, 0.02]), VERTICAL, 0.6)
+        hold(effector, log, "lift", 0.3)
+        assert list(magnet.held) == [upper]
+        raw = effector.read(hold(effector, log, "sense", 0.05))
+        sensed_g = 1000 * held_load(raw, calibration, params)[0] / GRAVITY
+        assert sensed_g == pytest.approx(1000 * magnet.mass(upper), abs=3.0)
+    finally:
+        pb.disconnect(client)
 
 
 def test_positive_control_rg_lifts_two_scalpels_and_arg_sheds_one(rig_grasp, rig_calibration):

@@ -4,12 +4,13 @@ Each case lays a target flat at the tray's centre and, optionally, a neighbour f
 (its near edge `offset_mm` from the target's axis, so that it lies partly under the magnet's
 20 mm face), aims the approach straight down at the target's longest box and picks under RG
 and under ARG from the same start. The bench, unlike the robot, reads the simulator's truth:
-the bodies the magnet holds at the top of the lift and their masses.
+what hangs from the magnet at the top of the lift (every body clear of the tray) and its mass.
 
 * Positive control: a neighbour under the face's edge is lifted with the target (RG's false
   alarm); ARG must end with one instrument on the pad.
 * Sensing error: ARG's first held-load reading (:func:`rsn.grasp.adaptive.held_load`, face
-  down at the top of the lift) against the true mass held then, over the cases' loads.
+  down at the top of the lift) against the true mass hanging then (what the face holds and
+  what flux propagation carries with it), over the cases' loads.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import pybullet as pb
 
 from rsn.grasp.control import Logger
 from rsn.grasp.control_scene import bench_world, top_down_approach
@@ -52,6 +54,7 @@ CASES: tuple[BenchCase, ...] = (
     BenchCase("scissors", "scalpel", 8.0),
     BenchCase("retractor", "scalpel", 8.0),
 )
+CLEAR_OF_TRAY = 0.02  # m: a body whose centre is this high hangs from the magnet
 
 
 def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains) -> dict:
@@ -81,7 +84,7 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         lifted = approach_and_lift(
             effector, protocol, calibration, grasp, approach, client, bodies[0], log
         )
-        held = list(effector.magnet.held)
+        held = [body for body in bodies if _clear_of_tray(client, body)]
         truth = 1000 * sum(effector.magnet.mass(body) for body in held)
         outcome = finish(effector, protocol, calibration, grasp, client, bodies[0], log, lifted)
         picked = len(on_pad(client, bodies))
@@ -93,6 +96,10 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         "n_picked": picked,
         **{k: outcome[k] for k in ("sensed_g", "held_g", "one_g", "n_sheds", "current")},
     }
+
+
+def _clear_of_tray(client: int, body: int) -> bool:
+    return pb.getBasePositionAndOrientation(body, physicsClientId=client)[0][2] > CLEAR_OF_TRAY
 
 
 def adaptive_bench(grasp: dict, calibration, gains, cases=CASES) -> pd.DataFrame:

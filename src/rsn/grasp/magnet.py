@@ -25,7 +25,9 @@ along the axis or ``friction * pull`` across it (shear through friction).
 Flux propagation (paper, "Reactive Grasping Experiment": the force "was propagated to near-by
 instruments ... better contact resulted in a stronger electromagnetic force"): steel touching
 a part the magnet holds is pulled towards that part with ``propagation_force * flux / (B0 A)``,
-i.e. in proportion to the flux through the held part (one hop).
+i.e. in proportion to the flux through the held part (one hop). That is the pull on the
+touching part in all, whatever the number of contact points the solver gives the touch, and
+its reaction is part of the held part's load (what the disc, and so the sensors, carry).
 
 The numbers (``cfg.grasp.rig.magnet``) against a catalogue part of this size: a 20 mm x 15 mm
 12 V DC holding electromagnet is rated 25 N (2.5 kg) on thick mild steel at zero gap; small
@@ -119,8 +121,10 @@ class Magnet:
     It comes off when its load exceeds what the circuit gave it as it seated (a carried part's
     gap no longer changes): the pull along the axis,
     ``friction * pull`` across it (datasheets quote about a fifth of the pull for a sliding
-    load). The load is its weight, its inertia with the disc's acceleration and the contact
-    forces of the steel it touches. Parts across a gap are pulled by at most what closes
+    load). The load is its weight, its inertia with the disc's acceleration, the contact
+    forces of the steel it touches and, from each steel part flux propagation pulls towards
+    it, that pull's reaction (Newton's third law: without it a part drawn up against the held
+    one would push it, and the sensors, up). Parts across a gap are pulled by at most what closes
     half the gap in one step (a 15 g part under 5 N would jump a 0.2 mm gap many times over).
     The disc carries each held part's load (:meth:`apply`), so the sensors weigh what hangs.
 
@@ -145,6 +149,7 @@ class Magnet:
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
         self._loads: dict[int, np.ndarray] = {}
+        self._attractions: list[tuple[int, list, np.ndarray]] = []
         self._velocity = np.zeros(3)
 
     @property
@@ -159,6 +164,12 @@ class Magnet:
             raise ValueError(f"magnet current share {value}: must lie in [0, 1]")
         self._current, self._scale = value, value**2
 
+    @property
+    def attractions(self) -> list[tuple[int, list, np.ndarray]]:
+        """Flux propagation's pulls since the last update: ``(part, point, force (3,))`` per
+        contact point of a steel part touching a held one (world frame, N)."""
+        return list(self._attractions)
+
     def mass(self, body: int) -> float:
         """Mass of `body` (kg), cached."""
         if body not in self._masses:
@@ -167,7 +178,7 @@ class Magnet:
 
     def release(self) -> None:
         """Switch off: let go of every held part."""
-        self.held, self.flux, self._loads = {}, {}, {}
+        self.held, self.flux, self._loads, self._attractions = {}, {}, {}, []
 
     def update(self, hits, axis: np.ndarray, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
@@ -179,12 +190,16 @@ class Magnet:
         acceleration, self._velocity = (velocity - self._velocity) / time_step, velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         inverse = pb.invertTransform(*disc_pose)
-        self._loads = {}
+        self._loads, self._attractions = {}, []
         for body, (_, pull) in list(self.held.items()):
             load = self.mass(body) * (np.array([0.0, 0.0, -GRAVITY]) - acceleration)
-            for contact in pb.getContactPoints(bodyA=body, physicsClientId=self.client):
+            contacts = pb.getContactPoints(bodyA=body, physicsClientId=self.client)
+            for contact in contacts:
                 if contact[2] != self.disc:
                     load = load + contact[9] * np.asarray(contact[7])
+            attractions = self._attractions_of(body, contacts)
+            for _, _, force in attractions:
+                load = load - force  # the touching steel pulls the held part back towards it
             normal = -float(load @ axis)  # pulling the part off the face
             shear = float(np.linalg.norm(load - axis * (load @ axis)))
             pull = pull * self._scale
@@ -192,6 +207,7 @@ class Magnet:
                 del self.held[body]
             else:
                 self._loads[body] = load
+                self._attractions.extend(attractions)
         seated = np.unique(hits.bodies[hits.gaps <= self.SEATED_GAP])
         for body in seated.tolist():
             if body in self.steel and body not in self.held:
@@ -225,7 +241,8 @@ class Magnet:
             # rests on it or presses it) the magnet passes on to the disc.
             weight = np.array([0.0, 0.0, -GRAVITY * self.mass(body)])
             reaction += self._loads.get(body, weight)
-        self._propagate()
+        for other, point, force in self._attractions:
+            pb.applyExternalForce(other, -1, force.tolist(), point, pb.WORLD_FRAME, self.client)
         return reaction, moment
 
     def carry(self) -> None:
@@ -241,19 +258,22 @@ class Magnet:
             linear = np.asarray(velocity) + np.cross(spin, np.asarray(position) - centre)
             pb.resetBaseVelocity(body, linear.tolist(), spin, physicsClientId=self.client)
 
-    def _propagate(self) -> None:
-        # Steel touching a held part is pulled towards it in proportion to its flux.
-        for held in self.held:
-            share = self.flux.get(held, 0.0)
-            if share <= 0:
-                continue
-            for contact in pb.getContactPoints(bodyA=held, physicsClientId=self.client):
-                other = contact[2]
-                if other not in self.steel or other in self.held:
-                    continue
+    def _attractions_of(self, held: int, contacts) -> list[tuple[int, list, np.ndarray]]:
+        # Flux propagation (module doc): each steel part touching `held` is pulled towards it
+        # with propagation_force * flux share * current share in all, spread evenly over its
+        # contact points (a manifold's point count is the solver's, not the magnet's), each
+        # share along its point's normal. Returns (part, point, force) per contact point.
+        share = self.flux.get(held, 0.0) * self._scale
+        if share <= 0:
+            return []
+        touching: dict[int, list] = {}
+        for contact in contacts:
+            if contact[2] in self.steel and contact[2] not in self.held:
+                touching.setdefault(contact[2], []).append(contact)
+        attractions = []
+        for other, points in touching.items():
+            force = self.params.propagation_force * share / len(points)
+            for contact in points:
                 # contactNormalOnB points from the other body (B) towards the held one (A).
-                force = np.asarray(contact[7]) * self.params.propagation_force * share
-                force = force * self._scale
-                pb.applyExternalForce(
-                    other, -1, force.tolist(), list(contact[6]), pb.WORLD_FRAME, self.client
-                )
+                attractions.append((other, list(contact[6]), np.asarray(contact[7]) * force))
+        return attractions

@@ -70,7 +70,8 @@ rig:
     # equivalent iron gap g0 (half force at 0.25 mm); stainless steel's share; the thickness
     # that carries the full flux; the shear a held part resists as a share of its pull (a
     # fifth, as datasheets quote for a sliding load); the pull on steel touching a held part
-    # at full flux (N); the rays' reach (m). rsn.grasp.magnet.
+    # at full flux (N, in all, whatever its number of contact points); the rays' reach (m).
+    # rsn.grasp.magnet.
     holding_force: 25.0
     gap_scale: 0.0006
     material: 0.7

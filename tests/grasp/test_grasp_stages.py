@@ -29,20 +29,25 @@ def test_calibrate_sigma_then_simulate_paired_studies(stage_config):
     )
     simulate.run(cfg)
     summary = json.loads(Path(cfg.paths.grasp_simulation).read_text())
-    assert summary["trials_per_study"] == {"paper": 10, "powered": 10, "sensitivity": 10}
+    protocols = len(cfg.grasp.protocols)  # olg, rg, arg: 5 scenes each per study
+    assert summary["trials_per_study"] == dict.fromkeys(
+        ("paper", "powered", "sensitivity"), 5 * protocols
+    )
     assert "n_jobs" not in summary and "scenes_wall_s" not in summary
     trials = pd.read_csv(cfg.paths.grasp_trials, keep_default_na=False)
     for column in ("study", "scene", "batch", "added_angle_deg", "misalignment_deg", "failure"):
         assert column in trials.columns
     assert set(trials["failure"]) <= {"", *FAILURES}
-    # Paired: every scene of a study under both protocols; the paper row is powered's relabelled.
-    assert (trials.groupby(["study", "instrument", "scene"])["protocol"].nunique() == 2).all()
+    # Paired: every scene of a study under every protocol; the paper row is powered's relabelled.
+    assert (
+        trials.groupby(["study", "instrument", "scene"])["protocol"].nunique() == protocols
+    ).all()
     key = ["protocol", "instrument", "scene"]
     paper = trials[trials["study"] == "paper"].set_index(key)
     powered = trials[trials["study"] == "powered"].set_index(key)
     assert paper["n_picked"].equals(powered["n_picked"])
     names = sorted(p.name for p in Path(cfg.paths.grasp_traces).glob("*.csv"))
-    assert len(names) == 30 and "powered_rg_scalpel_000.csv" in names
+    assert len(names) == 3 * 5 * protocols and "powered_arg_scalpel_000.csv" in names
     assert "sensitivity_olg_hemostat_000_a0.csv" in names
 
 

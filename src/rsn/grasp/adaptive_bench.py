@@ -4,13 +4,17 @@ Each case lays a target flat at the tray's centre and, optionally, a neighbour f
 (its near edge `offset_mm` from the target's axis, so that it lies partly under the magnet's
 20 mm face), aims the approach straight down at the target's longest box and picks under RG
 and under ARG from the same start. The bench, unlike the robot, reads the simulator's truth:
-what hangs from the magnet at the top of the lift (every body clear of the tray) and its mass.
+what hangs from the magnet at the top of the lift (what it holds and what touches only that)
+and its mass.
 
 * Positive control: a neighbour under the face's edge is lifted with the target (RG's false
   alarm); ARG must end with one instrument on the pad.
 * Sensing error: ARG's first held-load reading (:func:`rsn.grasp.adaptive.held_load`, face
   down at the top of the lift) against the true mass hanging then (what the face holds and
-  what flux propagation carries with it), over the cases' loads.
+  what rests on it or is drawn to it by flux propagation, touching nothing else), over the
+  cases' loads. A case where a part is carried only in part (a scalpel hooked on the target
+  at one end, its other end still on the tray) has no single true load: it is counted
+  (``partly_carried``) and left out of the sensing error.
 """
 
 from __future__ import annotations
@@ -54,7 +58,6 @@ CASES: tuple[BenchCase, ...] = (
     BenchCase("scissors", "scalpel", 8.0),
     BenchCase("retractor", "scalpel", 8.0),
 )
-CLEAR_OF_TRAY = 0.02  # m: a body whose centre is this high hangs from the magnet
 
 
 def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains) -> dict:
@@ -63,8 +66,8 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
     Returns
     -------
     dict
-        ``case, protocol, true_held_g, true_held_count, n_picked`` and the adaptive keys of
-        :func:`rsn.grasp.protocol.pick` (``sensed_g`` etc.; None under RG).
+        ``case, protocol, true_held_g, true_held_count, partly_carried, n_picked`` and the
+        adaptive keys of :func:`rsn.grasp.protocol.pick` (``sensed_g`` etc.; None under RG).
     """
     target = SHAPES[case.target]
     x, y, _, width = max(target.boxes, key=lambda box: box[2])
@@ -84,7 +87,7 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         lifted = approach_and_lift(
             effector, protocol, calibration, grasp, approach, client, bodies[0], log
         )
-        held = [body for body in bodies if _clear_of_tray(client, body)]
+        held, partly = _carried(client, bodies, effector)
         truth = 1000 * sum(effector.magnet.mass(body) for body in held)
         outcome = finish(effector, protocol, calibration, grasp, client, bodies[0], log, lifted)
         picked = len(on_pad(client, bodies))
@@ -93,18 +96,27 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         "protocol": protocol,
         "true_held_g": truth,
         "true_held_count": len(held),
+        "partly_carried": len(partly),
         "n_picked": picked,
         **{k: outcome[k] for k in ("sensed_g", "held_g", "one_g", "n_sheds", "current")},
     }
 
 
-def _clear_of_tray(client: int, body: int) -> bool:
-    return pb.getBasePositionAndOrientation(body, physicsClientId=client)[0][2] > CLEAR_OF_TRAY
+def _carried(client: int, bodies: list[int], effector) -> tuple[list[int], list[int]]:
+    # The bodies whose whole weight hangs from the magnet (held, or touching only what is
+    # held and the disc), and those touching a held one and something else as well.
+    held = set(effector.magnet.held)
+    whole, partly = [b for b in bodies if b in held], []
+    for body in bodies:
+        touching = {c[2] for c in pb.getContactPoints(bodyA=body, physicsClientId=client)}
+        if body not in held and touching & held:
+            (whole if touching <= held | {effector.body} else partly).append(body)
+    return whole, partly
 
 
 def adaptive_bench(grasp: dict, calibration, gains, cases=CASES) -> pd.DataFrame:
     """Every case under RG and ARG: one row each (:func:`bench_trial`), plus ``error_g``
-    (ARG's sensed minus true held mass)."""
+    (ARG's sensed minus true held mass; NaN where a part is carried only in part)."""
     rows = pd.DataFrame(
         [
             bench_trial(case, protocol, grasp, calibration, gains)
@@ -112,5 +124,7 @@ def adaptive_bench(grasp: dict, calibration, gains, cases=CASES) -> pd.DataFrame
             for protocol in ("rg", "arg")
         ]
     )
-    rows["error_g"] = rows["sensed_g"].astype(float) - rows["true_held_g"]
+    rows["error_g"] = (rows["sensed_g"].astype(float) - rows["true_held_g"]).where(
+        rows["partly_carried"] == 0
+    )
     return rows

@@ -242,6 +242,7 @@ grasp:
     min_current: 0.15
     clear_s: 0.15
     margin_g: 7.5
+    regrasps: 1
     masses_g:
       retractor: 104
       scalpel: 15

@@ -88,8 +88,10 @@ rig:
 # window_reads reads after settle_reads reads (the disc's recoil when a part lets go) at each
 # step, until the load is one instrument's or the current is min_current (a scalpel seated
 # on the whole face still holds there); wait clear_s for what let go to fall out of reach,
-# then back to full current. masses_g: the per-type catalogue masses the robot knows from the
-# recognised type (rsn.grasp.instruments).
+# then back to full current; if that shed everything (the load is below margin_g), switch off
+# and go back for the target with RG's approach from the same plan, at most `regrasps` times.
+# masses_g: the per-type catalogue masses the robot knows from the recognised type
+# (rsn.grasp.instruments).
 adaptive:
   level_s: 0.3
   sense_s: 0.15
@@ -100,6 +102,7 @@ adaptive:
   min_current: 0.15
   clear_s: 0.15
   margin_g: 7.5
+  regrasps: 1
   masses_g:
     retractor: 104
     scalpel: 15

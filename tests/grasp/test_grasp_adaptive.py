@@ -13,12 +13,14 @@ from rsn.grasp.adaptive_bench import CASES, BenchCase, adaptive_bench, bench_tri
 from rsn.grasp.calibration import VERTICAL
 from rsn.grasp.comparison import paired_comparison
 from rsn.grasp.control import Logger, hold, travel
+from rsn.grasp.control_scene import bench_world, top_down_approach
 from rsn.grasp.forces import Calibration
+from rsn.grasp.instruments import SHAPES
 from rsn.grasp.magnet import GRAVITY
 from rsn.grasp.outcomes import trial_outcomes
-from rsn.grasp.protocol import SceneSpec, run_scene
+from rsn.grasp.protocol import SceneSpec, pick, run_scene
 from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, Placement, build_world
+from rsn.grasp.scene import Layout, Placement, build_world, on_pad
 from rsn.grasp.statistics import mean_interval
 from rsn.seeding import rng
 
@@ -137,6 +139,38 @@ def test_positive_control_rg_lifts_two_scalpels_and_arg_sheds_one(rig_grasp, rig
     assert arg["true_held_count"] == 2 and arg["n_picked"] == 1 and arg["n_sheds"] >= 1
     assert abs(arg["sensed_g"] - arg["true_held_g"]) < 3.0
     assert arg["one_g"] == 15.0 and arg["current"] < 1.0
+
+
+def test_arg_goes_back_once_for_a_target_its_shedding_let_go(rig_grasp, rig_calibration):
+    # A lone scalpel the controller is told weighs 5 g: its 15 g reads as more than one, so
+    # ARG sheds until it lets go (nothing is left), goes back down once under RG's approach
+    # and lifts it again, sheds it again, and stops there (regrasps = 1).
+    gains, calibration = rig_calibration
+    adaptive = rig_grasp["adaptive"]
+    grasp = {
+        **rig_grasp,
+        "adaptive": {**adaptive, "min_current": 0.05, "masses_g": {"scalpel": 5.0}},
+    }
+    shape = SHAPES["scalpel"]
+    layout = Layout(
+        [Placement("scalpel", (0.0, 0.0, shape.thickness / 2 + 0.0002), (0, 0, 0, 1), 0)],
+        0,
+        0,
+        False,
+    )
+    x, y, _, _ = max(shape.boxes, key=lambda box: box[2])
+    approach = top_down_approach(np.array([x, y, shape.thickness]))
+    with bench_world(layout, grasp, gains, rng(0, "test", "regrasp")) as (client, bodies, effector):
+        log = Logger(effector, calibration, {"protocol": "arg", "instrument": "scalpel"})
+        outcome = pick(effector, "arg", calibration, grasp, approach, client, bodies[0], log)
+        picked = on_pad(client, bodies)
+    assert adaptive["regrasps"] == 1 and outcome["regrasps"] == 1
+    phases = [row["phase"] for row in log.rows]
+    starts = zip(["", *phases[:-1]], phases, strict=True)
+    grasps = sum(1 for before, now in starts if now == "grasp" and before != "grasp")
+    assert grasps == 2 and outcome["n_sheds"] >= 2
+    assert outcome["sensed_g"] == pytest.approx(1000 * shape.mass, abs=3.0)
+    assert outcome["held_g"] < adaptive["margin_g"] and picked == []
 
 
 @pytest.mark.slow

@@ -14,6 +14,8 @@ still holds. The state machine (every threshold in ``cfg.grasp.adaptive``)::
           after each step W over window_reads reads once settle_reads reads have passed
     SHED: W <= one + margin, or current == min_current ------clear_s--> RESTORE
     RESTORE: current = 1 (full hold for the transfer's accelerations) ----> TRANSFER
+    RESTORE: W < margin (it shed everything), fewer than `regrasps` so far
+          --> REGRASP: magnet off, RG's approach and lift from the same plan --> LEVEL
 
 ``one`` is the weight of one instrument of the target's type, from a per-type mass table
 (``masses_g``: catalogue masses; the type is what recognition gives the robot); ``margin``
@@ -31,7 +33,10 @@ held off its centre of mass gives a larger moment than a scalpel beside it).
 If the current falls to ``min_current`` without the load falling to one instrument, the
 controller transfers what it holds (a false alarm it could not shed); if the target lets go
 first (its seat is the weaker one), what is left is transferred: the pad sees one instrument,
-not necessarily the target.
+not necessarily the target. If nothing is left (the target went with the extra), it goes back
+down for it (REGRASP, in :func:`rsn.grasp.protocol.finish`): the target fell from the top of
+the lift onto the pile it came from, where RG's guarded approach along the same axis finds it
+(or whatever now lies there) and its loop aligns the face again.
 """
 
 from __future__ import annotations
@@ -61,6 +66,7 @@ class AdaptiveParams:
     min_current: float
     clear_s: float
     margin_g: float
+    regrasps: int
     masses_g: dict[str, float]
 
     @classmethod
@@ -69,6 +75,7 @@ class AdaptiveParams:
         values = {k: float(cfg[k]) for k in cls.__dataclass_fields__ if k != "masses_g"}
         values["window_reads"] = int(cfg["window_reads"])
         values["settle_reads"] = int(cfg["settle_reads"])
+        values["regrasps"] = int(cfg["regrasps"])
         masses = {str(name): float(mass) for name, mass in cfg["masses_g"].items()}
         if not 0.0 < values["min_current"] <= 1.0:
             raise ValueError(

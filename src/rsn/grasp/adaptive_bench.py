@@ -28,7 +28,7 @@ import pybullet as pb
 from rsn.grasp.control import Logger
 from rsn.grasp.control_scene import bench_world, top_down_approach
 from rsn.grasp.instruments import SHAPES
-from rsn.grasp.protocol import approach_and_lift, finish
+from rsn.grasp.protocol import ADAPTIVE_KEYS, approach_and_lift, finish
 from rsn.grasp.scene import Layout, Placement, on_pad
 from rsn.seeding import rng
 
@@ -89,7 +89,9 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         )
         held, partly = _carried(client, bodies, effector)
         truth = 1000 * sum(effector.magnet.mass(body) for body in held)
-        outcome = finish(effector, protocol, calibration, grasp, client, bodies[0], log, lifted)
+        outcome = finish(
+            effector, protocol, calibration, grasp, approach, client, bodies[0], log, lifted
+        )
         picked = len(on_pad(client, bodies))
     return {
         "case": case.name,
@@ -98,7 +100,7 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
         "true_held_count": len(held),
         "partly_carried": len(partly),
         "n_picked": picked,
-        **{k: outcome[k] for k in ("sensed_g", "held_g", "one_g", "n_sheds", "current")},
+        **{k: outcome[k] for k in ADAPTIVE_KEYS},
     }
 
 

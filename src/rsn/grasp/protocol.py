@@ -51,7 +51,7 @@ PARK = np.array([PAD_CENTRE[0], PAD_CENTRE[1], 0.15])
 FAILURES = ("no_contact", "weak_hold", "lost_in_lift", "lost_in_transfer", "knocked_off")
 KNOCKED_MM = 8.0  # the target moved this far before switch-on: knocked
 LAYOUT_DRAWS = 20
-ADAPTIVE_KEYS = ("sensed_g", "held_g", "one_g", "n_sheds", "current")
+ADAPTIVE_KEYS = ("sensed_g", "held_g", "one_g", "n_sheds", "current", "regrasps")
 
 
 @dataclass(frozen=True)
@@ -205,7 +205,9 @@ def _trials(
                 pb.restoreState(branch[0], physicsClientId=client)
                 effector, log = copy.deepcopy(branch[1])
                 log.relabel(_fields(spec, protocol, truth))
-            outcome = finish(effector, protocol, calibration, grasp, client, target, log, lifted)
+            outcome = finish(
+                effector, protocol, calibration, grasp, approach, client, target, log, lifted
+            )
             picked = [layout.placements[i].name for i in on_pad(client, bodies)]
             results[protocol] = _record(
                 log, truth, outcome, picked, round(effector.time - start_time, 6)
@@ -237,6 +239,26 @@ def _record(log, truth, outcome, picked, duration):
     return trace, summary
 
 
+def _adaptive(effector, calibration, grasp, approach, client, target, log, lifted):
+    # ARG from the top of the lift (rsn.grasp.adaptive): shed, and if that let go of everything
+    # go back down under RG's approach from the same plan, at most `regrasps` times. The keys:
+    # the first reading, the last load, all sheds, the lowest current; and the last lift.
+    settings = AdaptiveParams.from_config(grasp["adaptive"])
+    instrument = log.fields.get("instrument")
+    report = shed(effector, log, calibration, settings, instrument=instrument)
+    first, sheds, lowest, regrasps = report["sensed_g"], report["n_sheds"], report["current"], 0
+    while report["held_g"] < settings.margin_g and regrasps < settings.regrasps:
+        regrasps += 1
+        effector.magnet_on = False
+        lifted = approach_and_lift(
+            effector, "rg", calibration, grasp, approach, client, target, log
+        )
+        report = shed(effector, log, calibration, settings, instrument=instrument)
+        sheds, lowest = sheds + report["n_sheds"], min(lowest, report["current"])
+    report |= {"sensed_g": first, "n_sheds": sheds, "current": lowest, "regrasps": regrasps}
+    return {key: report[key] for key in ADAPTIVE_KEYS}, lifted
+
+
 def _face_normal(client: int, body: int) -> np.ndarray:
     return matrix(pb.getBasePositionAndOrientation(body, physicsClientId=client)[1])[:, 2]
 
@@ -251,14 +273,15 @@ def pick(effector, protocol, calibration, grasp, approach, client, target, log=N
     Returns ``misalignment_deg`` (face to the target's face at switch-on), ``failure`` (the
     first stage that failed, :data:`FAILURES`, for a trial that picks nothing),
     ``corrections``, ``contact`` and the adaptive controller's :data:`ADAPTIVE_KEYS` (None,
-    and ``n_sheds`` 0 and ``current`` 1, under olg and rg). Under ``arg`` the target's type is
+    and ``n_sheds`` 0, ``current`` 1 and ``regrasps`` 0, under olg and rg; after an arg
+    regrasp the outcome is the regrasp's). Under ``arg`` the target's type is
     ``log.fields["instrument"]`` when the log has one (:mod:`rsn.grasp.adaptive`).
     """
     log = Logger(effector, calibration, {"protocol": protocol}) if log is None else log
     lifted = approach_and_lift(
         effector, protocol, calibration, grasp, approach, client, target, log
     )
-    return finish(effector, protocol, calibration, grasp, client, target, log, lifted)
+    return finish(effector, protocol, calibration, grasp, approach, client, target, log, lifted)
 
 
 def approach_and_lift(effector, protocol, calibration, grasp, approach, client, target, log):
@@ -333,14 +356,15 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
     }
 
 
-def finish(effector, protocol, calibration, grasp, client, target, log, lifted) -> dict:
-    """From the top of the lift: (arg: shed), transfer, release; the outcome (:func:`pick`)."""
+def finish(effector, protocol, calibration, grasp, approach, client, target, log, lifted) -> dict:
+    """From the top of the lift: (arg: shed, and go back if it shed everything), transfer,
+    release; the outcome (:func:`pick`)."""
     control = grasp["control"]
-    adaptive = {"sensed_g": None, "held_g": None, "one_g": None, "n_sheds": 0, "current": 1.0}
+    adaptive = dict.fromkeys(ADAPTIVE_KEYS[:3]) | {"n_sheds": 0, "current": 1.0, "regrasps": 0}
     if protocol == "arg":
-        settings = AdaptiveParams.from_config(grasp["adaptive"])
-        report = shed(effector, log, calibration, settings, instrument=log.fields.get("instrument"))
-        adaptive = {key: report[key] for key in ADAPTIVE_KEYS}
+        adaptive, lifted = _adaptive(
+            effector, calibration, grasp, approach, client, target, log, lifted
+        )
     lift = lifted["lift"]
     above_pad = np.array([PAD_CENTRE[0], PAD_CENTRE[1], max(lift[2], 0.08)])
     travel(effector, log, "transfer", above_pad, VERTICAL, control["transfer_s"])

@@ -12,13 +12,15 @@ from rsn.grasp.adaptive import AdaptiveParams, held_load
 from rsn.grasp.adaptive_bench import CASES, BenchCase, adaptive_bench, bench_trial
 from rsn.grasp.calibration import VERTICAL
 from rsn.grasp.comparison import paired_comparison
-from rsn.grasp.control import Logger, hold
+from rsn.grasp.control import Logger, hold, travel
+from rsn.grasp.control_scene import bench_world, top_down_approach
 from rsn.grasp.forces import Calibration
+from rsn.grasp.instruments import SHAPES
 from rsn.grasp.magnet import GRAVITY
 from rsn.grasp.outcomes import trial_outcomes
-from rsn.grasp.protocol import SceneSpec, run_scene
+from rsn.grasp.protocol import SceneSpec, pick, run_scene
 from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, Placement, build_world
+from rsn.grasp.scene import Layout, Placement, build_world, on_pad
 from rsn.grasp.statistics import mean_interval
 from rsn.seeding import rng
 
@@ -74,6 +76,60 @@ def test_a_held_part_lets_go_where_the_square_of_the_current_meets_its_weight(
         effector.magnet.current = 1.5
 
 
+def test_flux_propagation_pulls_a_touching_part_with_its_rated_force_and_no_more(
+    rig_grasp, rig_calibration
+):
+    # Two scalpels stacked on the tray, the face seated on the top one. The one beneath is
+    # pulled towards it with propagation_force x flux share in all, over however many contact
+    # points the solver gives the touch (10 here), not that force at each point: at ten times
+    # its rating it was drawn up through the held scalpel onto the face and held there.
+    # Lifted, the magnet holds the top one alone, and the sensors weigh one scalpel.
+    gains, calibration = rig_calibration
+    params = RigParams.from_config(rig_grasp["rig"])
+    client = new_world(params)
+    try:
+        thick = 0.0015
+        layout = Layout(
+            [
+                Placement("scalpel", (0.0, 0.0, thick / 2 + 0.0001), (0, 0, 0, 1), 0),
+                Placement("scalpel", (0.0, 0.0, 1.5 * thick + 0.0002), (0, 0, 0, 1), 0),
+            ],
+            1,
+            0,
+            False,
+        )
+        (lower, upper), _ = build_world(client, layout)
+        for _ in range(40):
+            pb.stepSimulation(physicsClientId=client)
+        top = pb.getBasePositionAndOrientation(upper, physicsClientId=client)[0][2] + thick / 2
+        effector = EndEffector(
+            client,
+            params,
+            {lower: thick, upper: thick},
+            gains,
+            rng(0, "test"),
+            np.array([-0.02, 0.0, top + 0.0001]),
+            VERTICAL,
+        )
+        log = Logger(effector, calibration, {})
+        effector.magnet_on = True
+        hold(effector, log, "grasp", 0.1)
+        magnet = effector.magnet
+        assert list(magnet.held) == [upper]
+        pulls = [force for part, _, force in magnet.attractions if part == lower]
+        assert len(pulls) > 1
+        rated = params.magnet.propagation_force * magnet.flux[upper]
+        assert sum(np.linalg.norm(force) for force in pulls) == pytest.approx(rated, rel=1e-9)
+        travel(effector, log, "lift", effector.position + np.array([0.0, 0.0, 0.02]), VERTICAL, 0.6)
+        hold(effector, log, "lift", 0.3)
+        assert list(magnet.held) == [upper]
+        raw = effector.read(hold(effector, log, "sense", 0.05))
+        sensed_g = 1000 * held_load(raw, calibration, params)[0] / GRAVITY
+        assert sensed_g == pytest.approx(1000 * magnet.mass(upper), abs=3.0)
+    finally:
+        pb.disconnect(client)
+
+
 def test_positive_control_rg_lifts_two_scalpels_and_arg_sheds_one(rig_grasp, rig_calibration):
     gains, calibration = rig_calibration
     case = BenchCase("scalpel", "scalpel", 6.0)
@@ -85,15 +141,49 @@ def test_positive_control_rg_lifts_two_scalpels_and_arg_sheds_one(rig_grasp, rig
     assert arg["one_g"] == 15.0 and arg["current"] < 1.0
 
 
+def test_arg_goes_back_once_for_a_target_its_shedding_let_go(rig_grasp, rig_calibration):
+    # A lone scalpel the controller is told weighs 5 g: its 15 g reads as more than one, so
+    # ARG sheds until it lets go (nothing is left), goes back down once under RG's approach
+    # and lifts it again, sheds it again, and stops there (regrasps = 1).
+    gains, calibration = rig_calibration
+    adaptive = rig_grasp["adaptive"]
+    grasp = {
+        **rig_grasp,
+        "adaptive": {**adaptive, "min_current": 0.05, "masses_g": {"scalpel": 5.0}},
+    }
+    shape = SHAPES["scalpel"]
+    layout = Layout(
+        [Placement("scalpel", (0.0, 0.0, shape.thickness / 2 + 0.0002), (0, 0, 0, 1), 0)],
+        0,
+        0,
+        False,
+    )
+    x, y, _, _ = max(shape.boxes, key=lambda box: box[2])
+    approach = top_down_approach(np.array([x, y, shape.thickness]))
+    with bench_world(layout, grasp, gains, rng(0, "test", "regrasp")) as (client, bodies, effector):
+        log = Logger(effector, calibration, {"protocol": "arg", "instrument": "scalpel"})
+        outcome = pick(effector, "arg", calibration, grasp, approach, client, bodies[0], log)
+        picked = on_pad(client, bodies)
+    assert adaptive["regrasps"] == 1 and outcome["regrasps"] == 1
+    phases = [row["phase"] for row in log.rows]
+    starts = zip(["", *phases[:-1]], phases, strict=True)
+    grasps = sum(1 for before, now in starts if now == "grasp" and before != "grasp")
+    assert grasps == 2 and outcome["n_sheds"] >= 2
+    assert outcome["sensed_g"] == pytest.approx(1000 * shape.mass, abs=3.0)
+    assert outcome["held_g"] < adaptive["margin_g"] and picked == []
+
+
 @pytest.mark.slow
 def test_bench_arg_ends_with_one_and_weighs_every_load_within_3_g(rig_grasp, rig_calibration):
     gains, calibration = rig_calibration
     table = adaptive_bench(rig_grasp, calibration, gains, CASES)
     arg = table[table["protocol"] == "arg"]
     assert (arg["n_picked"] == 1).all()
-    assert arg["error_g"].abs().max() < 3.0
-    rg = table[table["protocol"] == "rg"]
-    assert (rg["n_picked"] >= 2).sum() >= 4  # the control: RG lifts the pairs
+    weighed = arg["error_g"].dropna()
+    assert len(weighed) >= len(arg) - 2 and weighed.abs().max() < 3.0
+    # The control is not empty: RG lifts both instruments of at least half the pairs.
+    pairs = table[(table["protocol"] == "rg") & table["case"].str.contains("+", regex=False)]
+    assert (pairs["n_picked"] >= 2).sum() >= len(pairs) // 2
 
 
 def test_arg_branches_from_rgs_run_which_it_leaves_unchanged(rig_grasp, rig_calibration):

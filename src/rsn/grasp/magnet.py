@@ -25,7 +25,9 @@ along the axis or ``friction * pull`` across it (shear through friction).
 Flux propagation (paper, "Reactive Grasping Experiment": the force "was propagated to near-by
 instruments ... better contact resulted in a stronger electromagnetic force"): steel touching
 a part the magnet holds is pulled towards that part with ``propagation_force * flux / (B0 A)``,
-i.e. in proportion to the flux through the held part (one hop).
+i.e. in proportion to the flux through the held part (one hop). That is the pull on the
+touching part in all, whatever the number of contact points the solver gives the touch, and
+its reaction is part of the held part's load (what the disc, and so the sensors, carry).
 
 The numbers (``cfg.grasp.rig.magnet``) against a catalogue part of this size: a 20 mm x 15 mm
 12 V DC holding electromagnet is rated 25 N (2.5 kg) on thick mild steel at zero gap; small
@@ -125,8 +127,10 @@ class Magnet:
     It comes off when its load exceeds what the circuit gave it as it seated (a carried part's
     gap no longer changes): the pull along the axis,
     ``friction * pull`` across it (datasheets quote about a fifth of the pull for a sliding
-    load). The load is its weight, its inertia with the disc's acceleration and the contact
-    forces of the steel it touches. Parts across a gap are pulled by at most what closes
+    load). The load is its weight, its inertia with the disc's acceleration, the contact
+    forces of the steel it touches and, from each steel part flux propagation pulls towards
+    it, that pull's reaction (Newton's third law: without it a part drawn up against the held
+    one would push it, and the sensors, up). Parts across a gap are pulled by at most what closes
     half the gap in one step (a 15 g part under 5 N would jump a 0.2 mm gap many times over).
     The disc carries each held part's load (:meth:`apply`), so the sensors weigh what hangs.
 
@@ -151,6 +155,7 @@ class Magnet:
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
         self._loads: dict[int, Vector] = {}
+        self._attractions: list[tuple[int, list, np.ndarray]] = []
         self._velocity = (0.0, 0.0, 0.0)
 
     @property
@@ -165,6 +170,12 @@ class Magnet:
             raise ValueError(f"magnet current share {value}: must lie in [0, 1]")
         self._current, self._scale = value, value**2
 
+    @property
+    def attractions(self) -> list[tuple[int, list, np.ndarray]]:
+        """Flux propagation's pulls since the last update: ``(part, point, force (3,))`` per
+        contact point of a steel part touching a held one (world frame, N)."""
+        return list(self._attractions)
+
     def mass(self, body: int) -> float:
         """Mass of `body` (kg), cached."""
         if body not in self._masses:
@@ -173,7 +184,7 @@ class Magnet:
 
     def release(self) -> None:
         """Switch off: let go of every held part."""
-        self.held, self.flux, self._loads = {}, {}, {}
+        self.held, self.flux, self._loads, self._attractions = {}, {}, {}, []
 
     def update(self, hits, axis: Vector, time_step: float) -> None:
         """Recompute the pulls from the face's rays `hits`; seat or let go of parts."""
@@ -186,12 +197,16 @@ class Magnet:
         self._velocity = velocity
         disc_pose = pb.getBasePositionAndOrientation(self.disc, physicsClientId=self.client)
         inverse = pb.invertTransform(*disc_pose)
-        self._loads = {}
+        self._loads, self._attractions = {}, []
         for body, (_, pull) in list(self.held.items()):
             load = v3.scale(v3.sub((0.0, 0.0, -GRAVITY), acceleration), self.mass(body))
-            for contact in pb.getContactPoints(bodyA=body, physicsClientId=self.client):
+            contacts = pb.getContactPoints(bodyA=body, physicsClientId=self.client)
+            for contact in contacts:
                 if contact[2] != self.disc:
                     load = v3.add(load, v3.scale(contact[7], contact[9]))
+            attractions = self._attractions_of(body, contacts)
+            for _, _, force in attractions:
+                load = v3.sub(load, force)  # the touching steel pulls the held part back to it
             normal = -v3.dot(load, axis)  # pulling the part off the face
             across = v3.sub(load, v3.along(axis, load))
             shear = math.sqrt(v3.dot(across, across))
@@ -200,6 +215,7 @@ class Magnet:
                 del self.held[body]
             else:
                 self._loads[body] = load
+                self._attractions.extend(attractions)
         for body in sorted(set(hits.bodies[hits.gaps <= self.SEATED_GAP].tolist())):
             if body in self.steel and body not in self.held:
                 pose = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
@@ -232,7 +248,8 @@ class Magnet:
             # rests on it or presses it) the magnet passes on to the disc.
             weight = (0.0, 0.0, -GRAVITY * self.mass(body))
             reaction = v3.add(reaction, self._loads.get(body, weight))
-        self._propagate()
+        for other, point, force in self._attractions:
+            pb.applyExternalForce(other, -1, force.tolist(), point, pb.WORLD_FRAME, self.client)
         return reaction, moment
 
     def carry(self) -> None:
@@ -247,19 +264,22 @@ class Magnet:
             linear = v3.add(velocity, v3.cross(spin, v3.sub(position, disc_pose[0])))
             pb.resetBaseVelocity(body, linear, spin, physicsClientId=self.client)
 
-    def _propagate(self) -> None:
-        # Steel touching a held part is pulled towards it in proportion to its flux.
-        for held in self.held:
-            share = self.flux.get(held, 0.0)
-            if share <= 0:
-                continue
-            for contact in pb.getContactPoints(bodyA=held, physicsClientId=self.client):
-                other = contact[2]
-                if other not in self.steel or other in self.held:
-                    continue
+    def _attractions_of(self, held: int, contacts) -> list[tuple[int, list, np.ndarray]]:
+        # Flux propagation (module doc): each steel part touching `held` is pulled towards it
+        # with propagation_force * flux share * current share in all, spread evenly over its
+        # contact points (a manifold's point count is the solver's, not the magnet's), each
+        # share along its point's normal. Returns (part, point, force) per contact point.
+        share = self.flux.get(held, 0.0) * self._scale
+        if share <= 0:
+            return []
+        touching: dict[int, list] = {}
+        for contact in contacts:
+            if contact[2] in self.steel and contact[2] not in self.held:
+                touching.setdefault(contact[2], []).append(contact)
+        attractions = []
+        for other, points in touching.items():
+            force = self.params.propagation_force * share / len(points)
+            for contact in points:
                 # contactNormalOnB points from the other body (B) towards the held one (A).
-                force = np.asarray(contact[7]) * self.params.propagation_force * share
-                force = force * self._scale
-                pb.applyExternalForce(
-                    other, -1, force.tolist(), list(contact[6]), pb.WORLD_FRAME, self.client
-                )
+                attractions.append((other, list(contact[6]), np.asarray(contact[7]) * force))
+        return attractions

@@ -155,7 +155,7 @@ class Magnet:
         self._pulls = np.zeros(len(areas))
         self._masses: dict[int, float] = {}
         self._loads: dict[int, Vector] = {}
-        self._attractions: list[tuple[int, list, np.ndarray]] = []
+        self._attractions: list[tuple[int, list, Vector]] = []
         self._velocity = (0.0, 0.0, 0.0)
 
     @property
@@ -171,7 +171,7 @@ class Magnet:
         self._current, self._scale = value, value**2
 
     @property
-    def attractions(self) -> list[tuple[int, list, np.ndarray]]:
+    def attractions(self) -> list[tuple[int, list, Vector]]:
         """Flux propagation's pulls since the last update: ``(part, point, force (3,))`` per
         contact point of a steel part touching a held one (world frame, N)."""
         return list(self._attractions)
@@ -249,7 +249,7 @@ class Magnet:
             weight = (0.0, 0.0, -GRAVITY * self.mass(body))
             reaction = v3.add(reaction, self._loads.get(body, weight))
         for other, point, force in self._attractions:
-            pb.applyExternalForce(other, -1, force.tolist(), point, pb.WORLD_FRAME, self.client)
+            pb.applyExternalForce(other, -1, force, point, pb.WORLD_FRAME, self.client)
         return reaction, moment
 
     def carry(self) -> None:
@@ -264,7 +264,7 @@ class Magnet:
             linear = v3.add(velocity, v3.cross(spin, v3.sub(position, disc_pose[0])))
             pb.resetBaseVelocity(body, linear, spin, physicsClientId=self.client)
 
-    def _attractions_of(self, held: int, contacts) -> list[tuple[int, list, np.ndarray]]:
+    def _attractions_of(self, held: int, contacts) -> list[tuple[int, list, Vector]]:
         # Flux propagation (module doc): each steel part touching `held` is pulled towards it
         # with propagation_force * flux share * current share in all, spread evenly over its
         # contact points (a manifold's point count is the solver's, not the magnet's), each
@@ -281,5 +281,5 @@ class Magnet:
             force = self.params.propagation_force * share / len(points)
             for contact in points:
                 # contactNormalOnB points from the other body (B) towards the held one (A).
-                attractions.append((other, list(contact[6]), np.asarray(contact[7]) * force))
+                attractions.append((other, list(contact[6]), v3.scale(contact[7], force)))
         return attractions

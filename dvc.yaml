@@ -395,6 +395,8 @@ stages:
       - src/rsn/grasp/magnet.py
       - src/rsn/grasp/pose.py
       - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
       - src/rsn/grasp/scene.py
       - src/rsn/seeding.py
     params:
@@ -421,6 +423,8 @@ stages:
       - src/rsn/grasp/instruments.py
       - src/rsn/grasp/magnet.py
       - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
       - src/rsn/grasp/scene.py
       - src/rsn/grasp/traces.py
       - src/rsn/seeding.py
@@ -450,6 +454,8 @@ stages:
       - src/rsn/grasp/magnet.py
       - src/rsn/grasp/pose.py
       - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
       - src/rsn/grasp/scene.py
       - src/rsn/grasp/traces.py
       - src/rsn/seeding.py
@@ -542,6 +548,8 @@ stages:
       - src/rsn/grasp/magnet.py
       - src/rsn/grasp/pose.py
       - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
       - src/rsn/grasp/scene.py
       - src/rsn/grasp/traces.py
       - src/rsn/seeding.py

@@ -14,17 +14,27 @@ the absolute times but hardly the ratio, and checks that both give the same resu
   on FRAMES compared frames at the snake's scale: the same level set at every iteration? The
   third candidate, the parametric snake (unchanged), is timed on the same frames for the
   stage's share.
+* image store lookups (every stage that reads an image store; ``recognize_robustness`` reads
+  15,000 images): a sample's shape from ``index.loc`` (the old path) against the store's NumPy
+  table, for every field of STORE_READS samples of the segmentation set: the same arrays?
+* chunks of the robustness chain (``recognize_robustness``): one perturbation cell (its 180
+  images) through :func:`~rsn.recognition.extract.describe_store` on 2 workers, in chunks of
+  64 (the old path: 64, 64, 52, so one worker idles through the last) against the balanced
+  chunks (4 x 45). Wall seconds, not CPU (the gain is idle time); the busiest worker's rows,
+  116 against 90, are the ratio on quiet cores.
 
 Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
 """
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
 import cv2
 import numpy as np
+from joblib import Parallel, delayed
 from omegaconf import OmegaConf
 from skimage.segmentation import (
     inverse_gaussian_gradient,
@@ -38,9 +48,13 @@ from sklearn.svm import SVC
 from threadpoolctl import threadpool_limits
 
 from rsn.imagestore import ImageStore
-from rsn.recognition.cache import read_features, read_index
+from rsn.recognition.cache import input_store, read_features, read_index
 from rsn.recognition.classifiers import make_classifier
 from rsn.recognition.evaluation import grouped_folds
+from rsn.recognition.extract import _describe_rows, describe_store
+from rsn.recognition.perturb import Perturbation
+from rsn.recognition.robustness import robustness_rows
+from rsn.recognition.settings import ChainSettings
 from rsn.segmentation.baseline_frames import _masks, method_units
 from rsn.segmentation.baselines import _discs, _gray, pile_seeds
 from rsn.segmentation.folds import frame_assignments
@@ -50,6 +64,7 @@ from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_
 
 ROOT = Path(__file__).resolve().parents[1]
 FRAMES = 6
+STORE_READS = 200
 
 
 def _cpu(function, *args):
@@ -194,13 +209,80 @@ def _snakes(cfg) -> None:
     _row(f"parametric snake, {FRAMES} frames", unchanged, unchanged, True)
 
 
+def _old_get(store: ImageStore, i: int, field: str) -> np.ndarray:
+    height, width = (int(v) for v in store.index.loc[i, ["height", "width"]])
+    channels = store.fields[field]
+    start = store._starts[i] * channels
+    flat = store._arrays[field][start : start + height * width * channels]
+    return flat.reshape((height, width, channels) if channels > 1 else (height, width))
+
+
+def _read_all(get, store: ImageStore) -> list[np.ndarray]:
+    return [get(store, i, field) for i in range(STORE_READS) for field in store.fields]
+
+
+def _store_lookups(cfg) -> None:
+    store = ImageStore(ROOT / cfg.paths.segmentation_set)
+    old, expected = _cpu(_read_all, _old_get, store)
+    new, got = _cpu(_read_all, ImageStore.get, store)
+    same = all((a == b).all() and a.shape == b.shape for a, b in zip(expected, got, strict=True))
+    _row(f"store reads, {len(got)} arrays", old, new, same)
+
+
+def _old_describe(store: str, settings, rows: list[int], transform) -> list:
+    parts = Parallel(n_jobs=2)(
+        delayed(_describe_rows)(store, settings, rows[start : start + 64], transform, False)
+        for start in range(0, len(rows), 64)
+    )
+    return [d for part in parts for d in part]
+
+
+def _wall(function, *args):
+    start = time.perf_counter()
+    result = function(*args)
+    return time.perf_counter() - start, result
+
+
+def _describe_chunks(cfg) -> None:
+    index = read_index(ROOT / cfg.paths.recognition)
+    grid = cfg.recognition.robustness
+    rows = robustness_rows(
+        index["group"].to_numpy(), per_original=int(grid.images_per_original), seed=int(cfg.seed)
+    ).tolist()
+    settings = ChainSettings.from_config(cfg.recognition)
+    store = str(ROOT / input_store(cfg))
+    transform = Perturbation("blur", 2.0, int(cfg.seed))
+    old, expected = _wall(_old_describe, store, settings, rows, transform)
+    new, got = _wall(
+        lambda: describe_store(store, settings, jobs=2, rows=rows, transform=transform)
+    )
+    same = all(
+        np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)
+        for a, b in zip(expected, got, strict=True)
+    )
+    _row(f"blur 2 cell, {len(rows)} images, 2 workers (wall)", old, new, same)
+
+
+_ROWS = {
+    "store": _store_lookups,
+    "chunks": _describe_chunks,
+    "snakes": _snakes,
+    "svm": _svm_fits,
+}
+
+
 def main() -> None:
+    """``python bench/bench_speed.py [store] [chunks] [snakes] [svm]`` (no name: every row)."""
     cv2.setNumThreads(1)
     threadpool_limits(1)
     cfg = OmegaConf.load(ROOT / "params.yaml")
+    names = sys.argv[1:] or list(_ROWS)
+    unknown = set(names) - set(_ROWS)
+    if unknown:
+        raise SystemExit(f"bench_speed: unknown rows {sorted(unknown)}; use {list(_ROWS)}")
     print("CPU seconds of one core, old path vs new, same run")
-    _snakes(cfg)
-    _svm_fits(cfg)
+    for name in names:
+        _ROWS[name](cfg)
 
 
 if __name__ == "__main__":

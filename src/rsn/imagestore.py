@@ -49,7 +49,9 @@ class ImageStore:
         for column in ("height", "width"):
             if column not in self.index:
                 raise ValueError(f"{self.path / 'index.csv'}: no {column!r} column")
-        pixels = (self.index["height"] * self.index["width"]).to_numpy(dtype=np.int64)
+        # A NumPy table, not ``index.loc``: a pandas lookup per image cost ~1 ms.
+        self._shapes = self.index[["height", "width"]].to_numpy(dtype=np.int64)
+        pixels = self._shapes[:, 0] * self._shapes[:, 1]
         self._starts = np.concatenate([[0], np.cumsum(pixels)[:-1]])
         self._arrays = {
             name: _read(self.path / f"{name}.npy", lambda f: np.load(f, mmap_mode="r"))
@@ -69,7 +71,7 @@ class ImageStore:
         """Sample `i`'s `field`: ``(H, W)`` or ``(H, W, C)`` uint8, a read-only view."""
         if field not in self.fields:
             raise ValueError(f"{self.path}: no field {field!r}; it has {sorted(self.fields)}")
-        height, width = (int(v) for v in self.index.loc[i, ["height", "width"]])
+        height, width = (int(v) for v in self._shapes[i])
         channels = self.fields[field]
         start = self._starts[i] * channels
         flat = self._arrays[field][start : start + height * width * channels]

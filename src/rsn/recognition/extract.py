@@ -45,10 +45,15 @@ def describe_store(
         be picklable and deterministic given the row.
     whole_image : bool, keyword-only
         Compute the whole-image HOG too (see :func:`~rsn.recognition.chain.describe`).
+    chunk : int, keyword-only
+        Most images per task (fewer when that leaves a worker fewer than two tasks).
     label : str, keyword-only
         The progress bar's label.
     """
     rows = list(range(len(ImageStore(store_path)))) if rows is None else [int(r) for r in rows]
+    # At least two chunks per worker: 180 rows in chunks of 64 left one of two workers idle for
+    # the last chunk (a third of the wall time); each row's description is the same either way.
+    chunk = max(1, min(chunk, -(-len(rows) // (2 * max(jobs, 1)))))
     parts = Parallel(n_jobs=jobs, return_as="generator")(
         delayed(_describe_rows)(
             str(store_path), settings, rows[start : start + chunk], transform, whole_image

@@ -22,6 +22,11 @@ the absolute times but hardly the ratio, and checks that both give the same resu
   64 (the old path: 64, 64, 52, so one worker idles through the last) against the balanced
   chunks (4 x 45). Wall seconds, not CPU (the gain is idle time); the busiest worker's rows,
   116 against 90, are the ratio on quiet cores.
+* the pad model and its mask (every ``describe`` of the configured ``robust`` chain:
+  ``recognize_features``, ``recognize_search``, ``recognize_robustness``): ``fit_pad`` then
+  ``foreground_mask`` (the picture median-filtered twice, the old path) against
+  ``fit_pad_foreground`` (once), on CHAIN_IMAGES images of the recognition store, REPEATS
+  times: the same masks?
 
 Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
 """
@@ -48,6 +53,7 @@ from sklearn.svm import SVC
 from threadpoolctl import threadpool_limits
 
 from rsn.imagestore import ImageStore
+from rsn.recognition.background import fit_pad, fit_pad_foreground, foreground_mask
 from rsn.recognition.cache import input_store, read_features, read_index
 from rsn.recognition.classifiers import make_classifier
 from rsn.recognition.evaluation import grouped_folds
@@ -65,6 +71,8 @@ from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_
 ROOT = Path(__file__).resolve().parents[1]
 FRAMES = 6
 STORE_READS = 200
+CHAIN_IMAGES = 128
+REPEATS = 5
 
 
 def _cpu(function, *args):
@@ -263,16 +271,41 @@ def _describe_chunks(cfg) -> None:
     _row(f"blur 2 cell, {len(rows)} images, 2 workers (wall)", old, new, same)
 
 
+def _masks_twice(images: list[np.ndarray], settings) -> list[np.ndarray]:
+    masks = []
+    for _ in range(REPEATS):
+        for image in images:
+            model = fit_pad(image, settings)
+            masks.append(foreground_mask(model, image, smooth_px=settings.smooth_px))
+    return masks
+
+
+def _masks_once(images: list[np.ndarray], settings) -> list[np.ndarray]:
+    return [fit_pad_foreground(image, settings)[1] for _ in range(REPEATS) for image in images]
+
+
+def _pad_masks(cfg) -> None:
+    store = ImageStore(ROOT / input_store(cfg))
+    step = max(1, len(store) // CHAIN_IMAGES)
+    images = [np.ascontiguousarray(store.get(i, "image")) for i in range(0, len(store), step)]
+    settings = ChainSettings.from_config(cfg.recognition).background
+    old, expected = _cpu(_masks_twice, images, settings)
+    new, got = _cpu(_masks_once, images, settings)
+    same = all(np.array_equal(a, b) for a, b in zip(expected, got, strict=True))
+    _row(f"pad model + mask ({settings.method}), {len(got)}", old, new, same)
+
+
 _ROWS = {
     "store": _store_lookups,
     "chunks": _describe_chunks,
+    "pad": _pad_masks,
     "snakes": _snakes,
     "svm": _svm_fits,
 }
 
 
 def main() -> None:
-    """``python bench/bench_speed.py [store] [chunks] [snakes] [svm]`` (no name: every row)."""
+    """``python bench/bench_speed.py [ROW ...]``: the rows named (keys of ``_ROWS``), or all."""
     cv2.setNumThreads(1)
     threadpool_limits(1)
     cfg = OmegaConf.load(ROOT / "params.yaml")

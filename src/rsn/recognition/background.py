@@ -90,18 +90,37 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     than the pad for shadow, and that is exactly what the instruments' grey steel parts look like
     (they would be cut out of the foreground); the pad's own shadows are faint.
     """
+    return _fitted(image, settings)[0]
+
+
+def fit_pad_foreground(
+    image: np.ndarray, settings: BackgroundSettings
+) -> tuple[PadModel, np.ndarray]:
+    """:func:`fit_pad` of `image`, then :func:`foreground_mask` of `image` under that model.
+
+    The same model and mask as the two calls, with the picture median-filtered once, not twice
+    (``robust``: a tenth of the chain's time on an image). `settings.smooth_px` is the mask's.
+    """
+    model, picture = _fitted(image, settings)
+    return model, _foreground(model, picture, settings.smooth_px)
+
+
+def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
+    # The model and the picture it learnt from, as the model sees images (denoised).
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
+        picture = image
         frame, variance = empty_pad_frame(
             image, ring_px=settings.ring_px, inset_px=settings.inset_px
         )
     else:
         box, size = content_box(image), settings.denoise_px
         top, bottom, left, right = box
+        picture = _denoised(image[top:bottom, left:right], size)
         frame, variance = robust_pad_frame(
-            _denoised(image[top:bottom, left:right], size),
+            picture,
             step_px=settings.fit_step_px,
             outlier_sigmas=settings.outlier_sigmas,
             iterations=settings.iterations,
@@ -115,7 +134,10 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     subtractor.setNMixtures(1)
     subtractor.setVarInit(variance)
     subtractor.apply(frame, learningRate=1.0)
-    return PadModel(frame=frame, variance=variance, subtractor=subtractor, box=box, denoise_px=size)
+    model = PadModel(
+        frame=frame, variance=variance, subtractor=subtractor, box=box, denoise_px=size
+    )
+    return model, picture
 
 
 def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np.ndarray:
@@ -139,7 +161,11 @@ def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np
     picture = model.picture(image)
     if picture.shape != model.frame.shape:
         raise ValueError(f"image {image.shape} does not fit the pad model {model.frame.shape}")
-    mask = model.subtractor.apply(_denoised(picture, model.denoise_px), learningRate=0.0)
+    return _foreground(model, _denoised(picture, model.denoise_px), smooth_px)
+
+
+def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.ndarray:
+    mask = model.subtractor.apply(denoised, learningRate=0.0)
     if smooth_px > 1:
         kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (smooth_px, smooth_px))
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)

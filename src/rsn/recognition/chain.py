@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rsn.recognition.background import PadModel, fit_pad, foreground_mask
+from rsn.recognition.background import PadModel, fit_pad_foreground, foreground_mask
 from rsn.recognition.features import centre_canvas, efd_descriptor, hog_descriptor, to_gray
 from rsn.recognition.roi import NoForegroundError, Roi, extract_roi
 from rsn.recognition.settings import ChainSettings, FeatureSettings
@@ -77,8 +77,9 @@ def locate(image: np.ndarray, model: PadModel | None, settings: ChainSettings) -
     Finding
     """
     if model is None:
-        model = fit_pad(image, settings.background)
-    mask = foreground_mask(model, image, smooth_px=settings.background.smooth_px)
+        model, mask = fit_pad_foreground(image, settings.background)
+    else:
+        mask = foreground_mask(model, image, smooth_px=settings.background.smooth_px)
     try:
         roi = extract_roi(to_gray(model.picture(image)), mask, **settings.roi.options())
     except NoForegroundError:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from conftest import STEEL_BGR, instrument_mask, pad, pad_image
 
-from rsn.recognition.background import fit_pad, foreground_mask
+from rsn.recognition.background import fit_pad, fit_pad_foreground, foreground_mask
 from rsn.recognition.pad_fit import content_box, empty_pad_frame, robust_pad_frame
 from rsn.recognition.perturb import perturb
 from rsn.recognition.settings import BackgroundSettings
@@ -122,3 +122,14 @@ def test_bad_input_is_refused(image, ring):
     if image.ndim != 3 or image.dtype != np.uint8:
         with pytest.raises(ValueError, match="uint8"):
             fit_pad(image, ROBUST)
+
+
+@pytest.mark.parametrize("settings", [RING, ROBUST], ids=["ring", "robust"])
+def test_fit_pad_foreground_is_the_model_and_mask_of_the_two_calls(settings):
+    image = perturb(pad_image(236, 300, 3, angle_deg=20), "pad_flat", 12, seed=0)
+    image = perturb(image, "noise", 8, seed=1)
+    model, mask = fit_pad_foreground(image, settings)
+    alone = fit_pad(image, settings)
+    assert model.box == alone.box and model.variance == alone.variance
+    assert np.array_equal(model.frame, alone.frame)
+    assert np.array_equal(mask, foreground_mask(alone, image, smooth_px=settings.smooth_px))

@@ -20,8 +20,10 @@ the absolute times but hardly the ratio, and checks that both give the same resu
 * chunks of the robustness chain (``recognize_robustness``): one perturbation cell (its 180
   images) through :func:`~rsn.recognition.extract.describe_store` on 2 workers, in chunks of
   64 (the old path: 64, 64, 52, so one worker idles through the last) against the balanced
-  chunks (4 x 45). Wall seconds, not CPU (the gain is idle time); the busiest worker's rows,
-  116 against 90, are the ratio on quiet cores.
+  chunks (4 x 45), REPEATS times, alternated: the span of 2 workers (the busier one's CPU
+  seconds, chunks dealt in order to the first free worker, as joblib does), from each chunk's
+  CPU time on one core, so the load of other processes hardly moves it; then the stage's own
+  describe_store on 2 workers against the old chunks: the same features?
 * the pad model and its mask (every ``describe`` of the configured ``robust`` chain:
   ``recognize_features``, ``recognize_search``, ``recognize_robustness``): ``fit_pad`` then
   ``foreground_mask`` (the picture median-filtered twice, the old path) against
@@ -39,7 +41,6 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-from joblib import Parallel, delayed
 from omegaconf import OmegaConf
 from skimage.segmentation import (
     inverse_gaussian_gradient,
@@ -237,18 +238,18 @@ def _store_lookups(cfg) -> None:
     _row(f"store reads, {len(got)} arrays", old, new, same)
 
 
-def _old_describe(store: str, settings, rows: list[int], transform) -> list:
-    parts = Parallel(n_jobs=2)(
-        delayed(_describe_rows)(store, settings, rows[start : start + 64], transform, False)
-        for start in range(0, len(rows), 64)
-    )
-    return [d for part in parts for d in part]
+def _timed_rows(store: str, settings, rows: list[int], transform) -> float:
+    start = time.process_time()
+    _describe_rows(store, settings, rows, transform, False)
+    return time.process_time() - start
 
 
-def _wall(function, *args):
-    start = time.perf_counter()
-    result = function(*args)
-    return time.perf_counter() - start, result
+def _makespan(chunk_seconds: list[float], workers: int = 2) -> float:
+    # Each chunk goes to the first free worker, in order, as joblib dispatches them.
+    busy = [0.0] * workers
+    for seconds in chunk_seconds:
+        busy[busy.index(min(busy))] += seconds
+    return max(busy)
 
 
 def _describe_chunks(cfg) -> None:
@@ -260,15 +261,29 @@ def _describe_chunks(cfg) -> None:
     settings = ChainSettings.from_config(cfg.recognition)
     store = str(ROOT / input_store(cfg))
     transform = Perturbation("blur", 2.0, int(cfg.seed))
-    old, expected = _wall(_old_describe, store, settings, rows, transform)
-    new, got = _wall(
-        lambda: describe_store(store, settings, jobs=2, rows=rows, transform=transform)
-    )
+    new_size = -(-len(rows) // 4)  # describe_store's chunk on 2 workers
+    old = new = 0.0
+    for _ in range(REPEATS):  # alternated: the machine's load drifts
+        for size in (64, new_size):
+            seconds = [
+                _timed_rows(store, settings, rows[start : start + size], transform)
+                for start in range(0, len(rows), size)
+            ]
+            if size == 64:
+                old += _makespan(seconds)
+            else:
+                new += _makespan(seconds)
+    got = describe_store(store, settings, jobs=2, rows=rows, transform=transform)
+    expected = [
+        d
+        for start in range(0, len(rows), 64)
+        for d in _describe_rows(store, settings, rows[start : start + 64], transform, False)
+    ]
     same = all(
         np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)
         for a, b in zip(expected, got, strict=True)
     )
-    _row(f"blur 2 cell, {len(rows)} images, 2 workers (wall)", old, new, same)
+    _row(f"blur 2 cell, {len(rows)} x {REPEATS}, 2-worker span", old, new, same)
 
 
 def _masks_twice(images: list[np.ndarray], settings) -> list[np.ndarray]:

@@ -240,7 +240,7 @@ def _store_lookups(cfg) -> None:
 
 def _timed_rows(store: str, settings, rows: list[int], transform) -> float:
     start = time.process_time()
-    _describe_rows(store, settings, rows, transform, False)
+    _describe_rows(store, settings, rows, transform, ("roi_hog",))
     return time.process_time() - start
 
 
@@ -277,7 +277,7 @@ def _describe_chunks(cfg) -> None:
     expected = [
         d
         for start in range(0, len(rows), 64)
-        for d in _describe_rows(store, settings, rows[start : start + 64], transform, False)
+        for d in _describe_rows(store, settings, rows[start : start + 64], transform, ("roi_hog",))
     ]
     same = all(
         np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)

@@ -93,3 +93,14 @@ def test_reframing_the_border_leaves_real_predictions_unchanged(raw_root, params
     # Measured: HOG 2, EFD 3 (ring) or 4 (robust), ROI-HOG 0 of 30.
     for name in FEATURES:
         assert changed[name] <= trials // 6, (name, changed[name], trials)
+
+
+def test_describe_computes_only_the_features_asked_for(params):
+    image = pad_image(236, 300, 1, angle_deg=30)
+    full = describe(image, params)
+    for name in FEATURES:
+        alone = describe(image, params, features=(name,))
+        assert np.array_equal(alone.features[name], full.features[name])
+        assert all(np.isnan(alone.features[other]).all() for other in FEATURES if other != name)
+    with pytest.raises(ValueError, match="unknown features"):
+        describe(image, params, features=("sift",))

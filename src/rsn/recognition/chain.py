@@ -9,6 +9,7 @@ so one bad image never stops a run; the evaluation counts such an image as miscl
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 import numpy as np
@@ -94,13 +95,20 @@ def whole_image_hog(image: np.ndarray, settings: FeatureSettings) -> np.ndarray:
 
 
 def roi_features(
-    roi_image: np.ndarray, contour: np.ndarray, settings: FeatureSettings
+    roi_image: np.ndarray,
+    contour: np.ndarray,
+    settings: FeatureSettings,
+    *,
+    names: Collection[str] = ("efd", "roi_hog"),
 ) -> dict[str, np.ndarray]:
-    """EFD of the upright `contour` ``(N, 2)`` and ROI-HOG of `roi_image` (``R``, uint8)."""
-    return {
-        "efd": efd_descriptor(contour, order=settings.efd_order),
-        "roi_hog": hog_descriptor(to_gray(roi_image), **settings.roi_hog.options()),
-    }
+    """EFD of the upright `contour` ``(N, 2)`` and ROI-HOG of `roi_image` (``R``, uint8), or
+    just those of them in `names`."""
+    features = {}
+    if "efd" in names:
+        features["efd"] = efd_descriptor(contour, order=settings.efd_order)
+    if "roi_hog" in names:
+        features["roi_hog"] = hog_descriptor(to_gray(roi_image), **settings.roi_hog.options())
+    return features
 
 
 def describe(
@@ -108,24 +116,25 @@ def describe(
     settings: ChainSettings,
     *,
     model: PadModel | None = None,
-    whole_image: bool = True,
+    features: Collection[str] = FEATURES,
 ) -> Description:
     """:func:`locate` then the features of one BGR ``(H, W, 3)`` uint8 image.
 
-    `whole_image` False skips the whole-image HOG (NaN): a caller that needs only the ROI
-    features saves its cost.
+    `features` names those computed; the others are NaN, so a caller that needs one saves the
+    others' cost (the whole-image HOG, the EFD).
     """
+    unknown = set(features) - set(FEATURES)
+    if unknown:
+        raise ValueError(f"unknown features {sorted(unknown)}; known: {', '.join(FEATURES)}")
     sizes = settings.features.sizes()
-    features = {
-        "hog": whole_image_hog(image, settings.features)
-        if whole_image
-        else np.full(sizes["hog"], np.nan)
-    }
+    values = {name: np.full(sizes[name], np.nan) for name in FEATURES}
+    if "hog" in features:
+        values["hog"] = whole_image_hog(image, settings.features)
     finding = locate(image, model, settings)
-    if finding.roi is None:
-        features.update({name: np.full(sizes[name], np.nan) for name in ("efd", "roi_hog")})
-    else:
-        features.update(
-            roi_features(finding.roi.image, finding.roi.upright_contour, settings.features)
+    if finding.roi is not None:
+        values.update(
+            roi_features(
+                finding.roi.image, finding.roi.upright_contour, settings.features, names=features
+            )
         )
-    return Description(finding.roi, features)
+    return Description(finding.roi, values)

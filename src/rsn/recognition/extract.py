@@ -6,7 +6,7 @@ boundary); OpenCV's own threads are off in them, since the parallelism is across
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from pathlib import Path
 
 import cv2
@@ -26,7 +26,7 @@ def describe_store(
     jobs: int,
     rows: Sequence[int] | None = None,
     transform: Callable[[np.ndarray, int], np.ndarray] | None = None,
-    whole_image: bool = True,
+    features: Collection[str] = FEATURES,
     chunk: int = 64,
     label: str = "describe",
 ) -> list[Description]:
@@ -43,8 +43,8 @@ def describe_store(
     transform : callable, optional, keyword-only
         ``transform(image, row) -> image`` applied before the chain (a perturbation); it must
         be picklable and deterministic given the row.
-    whole_image : bool, keyword-only
-        Compute the whole-image HOG too (see :func:`~rsn.recognition.chain.describe`).
+    features : collection of str, keyword-only
+        The features computed, the others NaN (see :func:`~rsn.recognition.chain.describe`).
     chunk : int, keyword-only
         Most images per task (fewer when that leaves a worker fewer than two tasks).
     label : str, keyword-only
@@ -56,7 +56,7 @@ def describe_store(
     chunk = max(1, min(chunk, -(-len(rows) // (2 * max(jobs, 1)))))
     parts = Parallel(n_jobs=jobs, return_as="generator")(
         delayed(_describe_rows)(
-            str(store_path), settings, rows[start : start + chunk], transform, whole_image
+            str(store_path), settings, rows[start : start + chunk], transform, features
         )
         for start in range(0, len(rows), chunk)
     )
@@ -69,7 +69,7 @@ def _describe_rows(
     settings: ChainSettings,
     rows: Sequence[int],
     transform: Callable[[np.ndarray, int], np.ndarray] | None,
-    whole_image: bool,
+    features: Collection[str],
 ) -> list[Description]:
     cv2.setNumThreads(1)
     store = ImageStore(store_path)
@@ -78,7 +78,7 @@ def _describe_rows(
         image = np.ascontiguousarray(store.get(row, "image"))
         if transform is not None:
             image = transform(image, row)
-        out.append(describe(image, settings, whole_image=whole_image))
+        out.append(describe(image, settings, features=features))
     return out
 
 

@@ -63,12 +63,11 @@ def method_features(
 ) -> MethodFeatures:
     """`feature` of every clean image of `store` (unless given as `clean`) and of the images
     `rows` under every cell of `strengths`, through the chain of `settings`."""
-    whole = feature == "hog"
     method = settings.background.method
 
     def computed(label: str, **options: Any) -> np.ndarray:
         descriptions = describe_store(
-            store, settings, jobs=jobs, whole_image=whole, label=label, **options
+            store, settings, jobs=jobs, features=(feature,), label=label, **options
         )
         return np.stack([d.features[feature] for d in descriptions])
 

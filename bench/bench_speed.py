@@ -29,6 +29,8 @@ the absolute times but hardly the ratio, and checks that both give the same resu
   ``foreground_mask`` (the picture median-filtered twice, the old path) against
   ``fit_pad_foreground`` (once), on CHAIN_IMAGES images of the recognition store, REPEATS
   times: the same masks?
+* one feature (``recognize_robustness``: its chosen ROI-HOG): ``describe`` of the same images
+  with EFD and ROI-HOG (the old path) against ROI-HOG alone: the same ROI-HOG?
 
 Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
 """
@@ -56,6 +58,7 @@ from threadpoolctl import threadpool_limits
 from rsn.imagestore import ImageStore
 from rsn.recognition.background import fit_pad, fit_pad_foreground, foreground_mask
 from rsn.recognition.cache import input_store, read_features, read_index
+from rsn.recognition.chain import describe
 from rsn.recognition.classifiers import make_classifier
 from rsn.recognition.evaluation import grouped_folds
 from rsn.recognition.extract import _describe_rows, describe_store
@@ -310,10 +313,34 @@ def _pad_masks(cfg) -> None:
     _row(f"pad model + mask ({settings.method}), {len(got)}", old, new, same)
 
 
+def _described(images: list[np.ndarray], settings, features: tuple[str, ...]) -> list:
+    return [describe(image, settings, features=features) for image in images]
+
+
+def _one_feature(cfg) -> None:
+    store = ImageStore(ROOT / input_store(cfg))
+    step = max(1, len(store) // CHAIN_IMAGES)
+    images = [np.ascontiguousarray(store.get(i, "image")) for i in range(0, len(store), step)]
+    settings = ChainSettings.from_config(cfg.recognition)
+    old = new = 0.0
+    same = True
+    for _ in range(REPEATS):
+        seconds, expected = _cpu(_described, images, settings, ("efd", "roi_hog"))
+        old += seconds
+        seconds, got = _cpu(_described, images, settings, ("roi_hog",))
+        new += seconds
+        same &= all(
+            np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)
+            for a, b in zip(expected, got, strict=True)
+        )
+    _row(f"describe ROI-HOG alone, {len(images)} x {REPEATS}", old, new, same)
+
+
 _ROWS = {
     "store": _store_lookups,
     "chunks": _describe_chunks,
     "pad": _pad_masks,
+    "feature": _one_feature,
     "snakes": _snakes,
     "svm": _svm_fits,
 }

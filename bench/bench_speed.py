@@ -14,12 +14,30 @@ the absolute times but hardly the ratio, and checks that both give the same resu
   on FRAMES compared frames at the snake's scale: the same level set at every iteration? The
   third candidate, the parametric snake (unchanged), is timed on the same frames for the
   stage's share.
+* image store lookups (every stage that reads an image store; ``recognize_robustness`` reads
+  15,000 images): a sample's shape from ``index.loc`` (the old path) against the store's NumPy
+  table, for every field of STORE_READS samples of the segmentation set: the same arrays?
+* chunks of the robustness chain (``recognize_robustness``): one perturbation cell (its 180
+  images) through :func:`~rsn.recognition.extract.describe_store` on 2 workers, in chunks of
+  64 (the old path: 64, 64, 52, so one worker idles through the last) against the balanced
+  chunks (4 x 45), REPEATS times, alternated: the span of 2 workers (the busier one's CPU
+  seconds, chunks dealt in order to the first free worker, as joblib does), from each chunk's
+  CPU time on one core, so the load of other processes hardly moves it; then the stage's own
+  describe_store on 2 workers against the old chunks: the same features?
+* the pad model and its mask (every ``describe`` of the configured ``robust`` chain:
+  ``recognize_features``, ``recognize_search``, ``recognize_robustness``): ``fit_pad`` then
+  ``foreground_mask`` (the picture median-filtered twice, the old path) against
+  ``fit_pad_foreground`` (once), on CHAIN_IMAGES images of the recognition store, REPEATS
+  times: the same masks?
+* one feature (``recognize_robustness``: its chosen ROI-HOG): ``describe`` of the same images
+  with EFD and ROI-HOG (the old path) against ROI-HOG alone: the same ROI-HOG?
 
 Needs ``data/recognition`` (``recognize_features``) and ``data/segmentation/set``.
 """
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
 
@@ -38,9 +56,15 @@ from sklearn.svm import SVC
 from threadpoolctl import threadpool_limits
 
 from rsn.imagestore import ImageStore
-from rsn.recognition.cache import read_features, read_index
+from rsn.recognition.background import fit_pad, fit_pad_foreground, foreground_mask
+from rsn.recognition.cache import input_store, read_features, read_index
+from rsn.recognition.chain import describe
 from rsn.recognition.classifiers import make_classifier
 from rsn.recognition.evaluation import grouped_folds
+from rsn.recognition.extract import _describe_rows, describe_store
+from rsn.recognition.perturb import Perturbation
+from rsn.recognition.robustness import robustness_rows
+from rsn.recognition.settings import ChainSettings
 from rsn.segmentation.baseline_frames import _masks, method_units
 from rsn.segmentation.baselines import _discs, _gray, pile_seeds
 from rsn.segmentation.folds import frame_assignments
@@ -50,6 +74,9 @@ from rsn.segmentation.morphological_snakes import chan_vese_evolution, geodesic_
 
 ROOT = Path(__file__).resolve().parents[1]
 FRAMES = 6
+STORE_READS = 200
+CHAIN_IMAGES = 128
+REPEATS = 5
 
 
 def _cpu(function, *args):
@@ -194,13 +221,143 @@ def _snakes(cfg) -> None:
     _row(f"parametric snake, {FRAMES} frames", unchanged, unchanged, True)
 
 
+def _old_get(store: ImageStore, i: int, field: str) -> np.ndarray:
+    height, width = (int(v) for v in store.index.loc[i, ["height", "width"]])
+    channels = store.fields[field]
+    start = store._starts[i] * channels
+    flat = store._arrays[field][start : start + height * width * channels]
+    return flat.reshape((height, width, channels) if channels > 1 else (height, width))
+
+
+def _read_all(get, store: ImageStore) -> list[np.ndarray]:
+    return [get(store, i, field) for i in range(STORE_READS) for field in store.fields]
+
+
+def _store_lookups(cfg) -> None:
+    store = ImageStore(ROOT / cfg.paths.segmentation_set)
+    old, expected = _cpu(_read_all, _old_get, store)
+    new, got = _cpu(_read_all, ImageStore.get, store)
+    same = all((a == b).all() and a.shape == b.shape for a, b in zip(expected, got, strict=True))
+    _row(f"store reads, {len(got)} arrays", old, new, same)
+
+
+def _timed_rows(store: str, settings, rows: list[int], transform) -> float:
+    start = time.process_time()
+    _describe_rows(store, settings, rows, transform, ("roi_hog",))
+    return time.process_time() - start
+
+
+def _makespan(chunk_seconds: list[float], workers: int = 2) -> float:
+    # Each chunk goes to the first free worker, in order, as joblib dispatches them.
+    busy = [0.0] * workers
+    for seconds in chunk_seconds:
+        busy[busy.index(min(busy))] += seconds
+    return max(busy)
+
+
+def _describe_chunks(cfg) -> None:
+    index = read_index(ROOT / cfg.paths.recognition)
+    grid = cfg.recognition.robustness
+    rows = robustness_rows(
+        index["group"].to_numpy(), per_original=int(grid.images_per_original), seed=int(cfg.seed)
+    ).tolist()
+    settings = ChainSettings.from_config(cfg.recognition)
+    store = str(ROOT / input_store(cfg))
+    transform = Perturbation("blur", 2.0, int(cfg.seed))
+    new_size = -(-len(rows) // 4)  # describe_store's chunk on 2 workers
+    old = new = 0.0
+    for _ in range(REPEATS):  # alternated: the machine's load drifts
+        for size in (64, new_size):
+            seconds = [
+                _timed_rows(store, settings, rows[start : start + size], transform)
+                for start in range(0, len(rows), size)
+            ]
+            if size == 64:
+                old += _makespan(seconds)
+            else:
+                new += _makespan(seconds)
+    got = describe_store(store, settings, jobs=2, rows=rows, transform=transform)
+    expected = [
+        d
+        for start in range(0, len(rows), 64)
+        for d in _describe_rows(store, settings, rows[start : start + 64], transform, ("roi_hog",))
+    ]
+    same = all(
+        np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)
+        for a, b in zip(expected, got, strict=True)
+    )
+    _row(f"blur 2 cell, {len(rows)} x {REPEATS}, 2-worker span", old, new, same)
+
+
+def _masks_twice(images: list[np.ndarray], settings) -> list[np.ndarray]:
+    masks = []
+    for _ in range(REPEATS):
+        for image in images:
+            model = fit_pad(image, settings)
+            masks.append(foreground_mask(model, image, smooth_px=settings.smooth_px))
+    return masks
+
+
+def _masks_once(images: list[np.ndarray], settings) -> list[np.ndarray]:
+    return [fit_pad_foreground(image, settings)[1] for _ in range(REPEATS) for image in images]
+
+
+def _pad_masks(cfg) -> None:
+    store = ImageStore(ROOT / input_store(cfg))
+    step = max(1, len(store) // CHAIN_IMAGES)
+    images = [np.ascontiguousarray(store.get(i, "image")) for i in range(0, len(store), step)]
+    settings = ChainSettings.from_config(cfg.recognition).background
+    old, expected = _cpu(_masks_twice, images, settings)
+    new, got = _cpu(_masks_once, images, settings)
+    same = all(np.array_equal(a, b) for a, b in zip(expected, got, strict=True))
+    _row(f"pad model + mask ({settings.method}), {len(got)}", old, new, same)
+
+
+def _described(images: list[np.ndarray], settings, features: tuple[str, ...]) -> list:
+    return [describe(image, settings, features=features) for image in images]
+
+
+def _one_feature(cfg) -> None:
+    store = ImageStore(ROOT / input_store(cfg))
+    step = max(1, len(store) // CHAIN_IMAGES)
+    images = [np.ascontiguousarray(store.get(i, "image")) for i in range(0, len(store), step)]
+    settings = ChainSettings.from_config(cfg.recognition)
+    old = new = 0.0
+    same = True
+    for _ in range(REPEATS):
+        seconds, expected = _cpu(_described, images, settings, ("efd", "roi_hog"))
+        old += seconds
+        seconds, got = _cpu(_described, images, settings, ("roi_hog",))
+        new += seconds
+        same &= all(
+            np.array_equal(a.features["roi_hog"], b.features["roi_hog"], equal_nan=True)
+            for a, b in zip(expected, got, strict=True)
+        )
+    _row(f"describe ROI-HOG alone, {len(images)} x {REPEATS}", old, new, same)
+
+
+_ROWS = {
+    "store": _store_lookups,
+    "chunks": _describe_chunks,
+    "pad": _pad_masks,
+    "feature": _one_feature,
+    "snakes": _snakes,
+    "svm": _svm_fits,
+}
+
+
 def main() -> None:
+    """``python bench/bench_speed.py [ROW ...]``: the rows named (keys of ``_ROWS``), or all."""
     cv2.setNumThreads(1)
     threadpool_limits(1)
     cfg = OmegaConf.load(ROOT / "params.yaml")
+    names = sys.argv[1:] or list(_ROWS)
+    unknown = set(names) - set(_ROWS)
+    if unknown:
+        raise SystemExit(f"bench_speed: unknown rows {sorted(unknown)}; use {list(_ROWS)}")
     print("CPU seconds of one core, old path vs new, same run")
-    _snakes(cfg)
-    _svm_fits(cfg)
+    for name in names:
+        _ROWS[name](cfg)
 
 
 if __name__ == "__main__":

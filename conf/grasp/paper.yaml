@@ -88,8 +88,9 @@ rig:
 # window_reads reads after settle_reads reads (the disc's recoil when a part lets go) at each
 # step, until the load is one instrument's or the current is min_current (a scalpel seated
 # on the whole face still holds there); wait clear_s for what let go to fall out of reach,
-# then back to full current; if that shed everything (the load is below margin_g), switch off
-# and go back for the target with RG's approach from the same plan, at most `regrasps` times.
+# then back to full current; while nothing hangs (the load below margin_g: an empty lift, or
+# all shed), switch off and go back for the target with RG's approach from the same plan, at
+# most `regrasps` times.
 # masses_g: the per-type catalogue masses the robot knows from the recognised type
 # (rsn.grasp.instruments).
 adaptive:

@@ -14,7 +14,8 @@ still holds. The state machine (every threshold in ``cfg.grasp.adaptive``)::
           after each step W over window_reads reads once settle_reads reads have passed
     SHED: W <= one + margin, or current == min_current ------clear_s--> RESTORE
     RESTORE: current = 1 (full hold for the transfer's accelerations) ----> TRANSFER
-    RESTORE: W < margin (it shed everything), fewer than `regrasps` so far
+    SENSE or RESTORE: W < margin (nothing hangs: an empty lift, or the shedding let go of
+          everything), fewer than `regrasps` so far
           --> REGRASP: magnet off, RG's approach and lift from the same plan --> LEVEL
 
 ``one`` is the weight of one instrument of the target's type, from a per-type mass table
@@ -33,10 +34,11 @@ held off its centre of mass gives a larger moment than a scalpel beside it).
 If the current falls to ``min_current`` without the load falling to one instrument, the
 controller transfers what it holds (a false alarm it could not shed); if the target lets go
 first (its seat is the weaker one), what is left is transferred: the pad sees one instrument,
-not necessarily the target. If nothing is left (the target went with the extra), it goes back
-down for it (REGRASP, in :func:`rsn.grasp.protocol.finish`): the target fell from the top of
-the lift onto the pile it came from, where RG's guarded approach along the same axis finds it
-(or whatever now lies there) and its loop aligns the face again.
+not necessarily the target. If nothing hangs (the lift came up empty, or the target went with
+the extra), it goes back down for it (REGRASP, in :func:`rsn.grasp.protocol.finish`): the
+target lies on or fell back onto the pile it came from, where RG's guarded approach along the
+same axis finds it (or whatever now lies there) and its loop aligns the face again. RG, which
+weighs nothing, cannot tell an empty lift from a full one.
 """
 
 from __future__ import annotations

@@ -240,8 +240,8 @@ def _record(log, truth, outcome, picked, duration):
 
 
 def _adaptive(effector, calibration, grasp, approach, client, target, log, lifted):
-    # ARG from the top of the lift (rsn.grasp.adaptive): shed, and if that let go of everything
-    # go back down under RG's approach from the same plan, at most `regrasps` times. The keys:
+    # ARG from the top of the lift (rsn.grasp.adaptive): shed; while nothing hangs (an empty
+    # lift, or all shed) go back down under RG's approach, at most `regrasps` times. The keys:
     # the first reading, the last load, all sheds, the lowest current; and the last lift.
     settings = AdaptiveParams.from_config(grasp["adaptive"])
     instrument = log.fields.get("instrument")
@@ -357,7 +357,7 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
 
 
 def finish(effector, protocol, calibration, grasp, approach, client, target, log, lifted) -> dict:
-    """From the top of the lift: (arg: shed, and go back if it shed everything), transfer,
+    """From the top of the lift: (arg: shed, and go back while nothing hangs), transfer,
     release; the outcome (:func:`pick`)."""
     control = grasp["control"]
     adaptive = dict.fromkeys(ADAPTIVE_KEYS[:3]) | {"n_sheds": 0, "current": 1.0, "regrasps": 0}

@@ -384,11 +384,14 @@ stages:
       - ${paths.recognition_reports}/figures/robustness.png:
           cache: false
 
-  grasp_calibrate_sigma:
-    cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
+  grasp_depth_model:
+    cmd: python stages/grasp_depth_model.py --params params.yaml
     deps:
-      - stages/grasp_calibrate_sigma.py
-      - src/rsn/grasp/calibrate_sigma.py
+      - stages/grasp_depth_model.py
+      - src/rsn/grasp/grasp_depth_model.py
+      - src/rsn/grasp/depth_statistics.py
+      - src/rsn/grasp/depth_model.py
+      - src/rsn/grasp/depth_figure.py
       - src/rsn/grasp/camera.py
       - src/rsn/grasp/geometry.py
       - src/rsn/grasp/instruments.py
@@ -398,7 +401,42 @@ stages:
       - src/rsn/grasp/mount.py
       - src/rsn/grasp/vec3.py
       - src/rsn/grasp/scene.py
+      - src/rsn/augment/labelme.py
+      - src/rsn/augment/segmentation_set.py
+      - src/rsn/figures.py
+      - src/rsn/images.py
       - src/rsn/seeding.py
+      - ${paths.raw}
+    params:
+      - seed
+      - grasp.depth_model
+      - grasp.camera
+      - grasp.rig
+      - grasp.settle_s
+      - grasp.standing_fraction
+    outs:
+      - ${paths.grasp_depth_model}:
+          cache: false
+      - ${paths.grasp_figures}/depth_model.png:
+          cache: false
+
+  grasp_calibrate_sigma:
+    cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
+    deps:
+      - stages/grasp_calibrate_sigma.py
+      - src/rsn/grasp/calibrate_sigma.py
+      - src/rsn/grasp/camera.py
+      - src/rsn/grasp/depth_model.py
+      - src/rsn/grasp/geometry.py
+      - src/rsn/grasp/instruments.py
+      - src/rsn/grasp/magnet.py
+      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
+      - src/rsn/grasp/scene.py
+      - src/rsn/seeding.py
+      - ${paths.grasp_depth_model}
     params:
       - seed
       - grasp.validation
@@ -447,6 +485,7 @@ stages:
       - src/rsn/grasp/sigma.py
       - src/rsn/grasp/calibration.py
       - src/rsn/grasp/camera.py
+      - src/rsn/grasp/depth_model.py
       - src/rsn/grasp/control.py
       - src/rsn/grasp/forces.py
       - src/rsn/grasp/geometry.py
@@ -460,6 +499,7 @@ stages:
       - src/rsn/grasp/traces.py
       - src/rsn/seeding.py
       - ${paths.grasp_sigma}
+      - ${paths.grasp_depth_model}
     params:
       - seed
       - grasp.trials_per_instrument
@@ -541,6 +581,7 @@ stages:
       - src/rsn/grasp/sigma.py
       - src/rsn/grasp/calibration.py
       - src/rsn/grasp/camera.py
+      - src/rsn/grasp/depth_model.py
       - src/rsn/grasp/control.py
       - src/rsn/grasp/forces.py
       - src/rsn/grasp/geometry.py
@@ -554,6 +595,7 @@ stages:
       - src/rsn/grasp/traces.py
       - src/rsn/seeding.py
       - ${paths.grasp_sigma}
+      - ${paths.grasp_depth_model}
     params:
       - seed
       - grasp.tray

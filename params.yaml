@@ -23,6 +23,7 @@ paths:
   grasp_sensing_bench: data/grasp/sensing_bench.csv
   grasp_reports: reports/grasp
   grasp_sigma: reports/grasp/sigma.json
+  grasp_depth_model: reports/grasp/depth_model.json
   grasp_simulation: reports/grasp/simulation.json
   grasp_metrics: reports/grasp/metrics.json
   grasp_pose: reports/grasp/pose.json
@@ -257,6 +258,7 @@ grasp:
     - 2.0
     - 3.0
   camera:
+    model: ideal
     roi:
     - 0.26
     - 0.17
@@ -264,6 +266,95 @@ grasp:
     depth_offset: 128
     depth_levels_per_mm: 1.0
     depth_noise: 1.0
+  depth_model:
+    scenes_per_kind: 8
+    hull_grow_px: 3
+    ks_patches_per_scene: 10
+    regions:
+      margin_px: 6
+      tray_band: 6
+      smooth_px: 41
+    measure:
+      patch: 8
+      edge_profile_px: 10
+      edge_spacing_px: 6
+      min_step: 4.0
+      min_step_grey: 30
+      ring_px:
+      - 4
+      - 14
+      edge_px: 3
+    grid:
+      noise_levels:
+      - 0.4
+      - 0.6
+      - 0.8
+      - 1.0
+      - 1.2
+      - 1.4
+      - 1.6
+      - 1.8
+      - 2.0
+      - 2.2
+      - 2.4
+      - 2.7
+      - 3.0
+      noise_correlation_px:
+      - 0.0
+      - 0.5
+      - 1.0
+      - 1.5
+      - 2.0
+      - 2.5
+      - 3.0
+      - 3.5
+      - 4.0
+      white_levels:
+      - 0.0
+      - 0.1
+      - 0.2
+      - 0.3
+      - 0.4
+      - 0.5
+      blur_px:
+      - 0.0
+      - 0.5
+      - 1.0
+      - 1.5
+      - 2.0
+      - 2.5
+      - 3.0
+      - 3.5
+      - 4.0
+      - 4.5
+      - 5.0
+      - 6.0
+      steel_gain:
+      - 0.0
+      - 0.1
+      - 0.2
+      - 0.3
+      - 0.4
+      - 0.5
+      - 0.6
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      steel_bias_mm:
+      - -4.0
+      - -3.0
+      - -2.0
+      - -1.5
+      - -1.0
+      - -0.5
+      - 0.0
+      - 0.5
+      - 1.0
+      - 2.0
+    bootstrap:
+      resamples: 2000
+      confidence: 0.95
   pose:
     hough:
       canny_low: 20

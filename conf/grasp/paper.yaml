@@ -120,13 +120,56 @@ calibration:
 
 camera:
   # The rig's depth camera: a top view at 1 mm/pixel (a Kinect v1 at ~0.7 m sees ~1.1 mm per
-  # pixel), 8-bit like the dataset's depth_N.jpg: level = offset + height_mm * levels_per_mm +
-  # N(0, noise) (Kinect v1 depth noise is ~1-2 mm at 0.7 m).
+  # pixel), 8-bit like the dataset's depth_N.jpg: level = offset + height_mm * levels_per_mm.
+  # model: kinect = the image formation fitted on the dataset's depth images by stage
+  # grasp_depth_model (blur, correlated noise, washed-out steel, holes, JPEG;
+  # rsn.grasp.depth_model), ideal = the exact height plus white noise N(0, depth_noise).
+  model: ideal
   roi: [0.26, 0.17]
   resolution: 0.001
   depth_offset: 128
   depth_levels_per_mm: 1.0
   depth_noise: 1.0
+
+# Stage grasp_depth_model (rsn.grasp.grasp_depth_model): the dataset's depth images measured
+# (rsn.grasp.depth_statistics) and the kinect camera fitted to half of them.
+depth_model:
+  # Synthetic rig scenes per kind (isolated instrument, pile) and half (fit, test).
+  scenes_per_kind: 8
+  # A rig pile's mask: the convex hull of its pixels grown by this much (px), as loose as the
+  # dataset's hand-drawn LabelMe polygons.
+  hull_grow_px: 3
+  # The KS test of the tray patches' noise draws this many patches per scene on each side.
+  ks_patches_per_scene: 10
+  # The dataset's bare tray: the mayo mask eroded and the piles grown by margin_px, less what
+  # stands more than tray_band levels off the tray's surface smoothed over smooth_px (towels).
+  regions:
+    margin_px: 6
+    tray_band: 6
+    smooth_px: 41
+  # rsn.grasp.depth_statistics.Settings: plane-fit patch (px); profiles across pile edges
+  # (half-length, spacing, minimum step in patch-noise std and in grey levels); the tray ring
+  # of a pile's standout (px); the boundary band of the holes' pattern (px).
+  measure:
+    patch: 8
+    edge_profile_px: 10
+    edge_spacing_px: 6
+    min_step: 4.0
+    min_step_grey: 30
+    ring_px: [4, 14]
+    edge_px: 3
+  # The fit's candidates (rsn.grasp.grasp_depth_model.fit).
+  grid:
+    noise_levels: [0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.7, 3.0]
+    noise_correlation_px: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]
+    white_levels: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5]
+    blur_px: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0]
+    steel_gain: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+    steel_bias_mm: [-4.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0]
+  # The real statistics' intervals: percentile bootstrap over the test half's scenes.
+  bootstrap:
+    resamples: 2000
+    confidence: 0.95
 
 pose:
   hough:

@@ -30,6 +30,7 @@ grasp_validation: ${.grasp}/sigma_validation.csv
 grasp_sensing_bench: ${.grasp}/sensing_bench.csv
 grasp_reports: ${.reports}/grasp
 grasp_sigma: ${.grasp_reports}/sigma.json
+grasp_depth_model: ${.grasp_reports}/depth_model.json
 grasp_simulation: ${.grasp_reports}/simulation.json
 grasp_metrics: ${.grasp_reports}/metrics.json
 grasp_pose: ${.grasp_reports}/pose.json

@@ -37,6 +37,11 @@ segmentation:
     thresholds: 100
 grasp:
   trials_per_instrument: 1
+  # The depth model on 2 synthetic scenes per kind and half (its real side is every scene).
+  depth_model:
+    scenes_per_kind: 2
+    bootstrap:
+      resamples: 200
   validation:
     scenes: 6
   studies:

@@ -21,6 +21,7 @@ from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
 
 from rsn.grasp.camera import camera_view
+from rsn.grasp.depth_model import camera_settings
 from rsn.grasp.instruments import TYPES
 from rsn.grasp.pose import estimate_pose
 from rsn.grasp.rig import RigParams, new_world
@@ -79,6 +80,7 @@ def choose_threshold(sigma: np.ndarray, standing: np.ndarray) -> tuple[float, fl
 def run(cfg: DictConfig) -> dict:
     """Stage entry: simulate the validation scenes, choose sigma_ref, write the outputs."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     scenes = int(grasp["validation"]["scenes"])
     if scenes < 2:
         raise ValueError(f"grasp.validation.scenes = {scenes}: need at least 2 validation scenes")

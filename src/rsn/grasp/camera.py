@@ -1,7 +1,7 @@
 """The rig's depth camera and the optical approach (paper, "Pose Estimation").
 
-The camera is a top view by ray casting (:func:`heightmap`), encoded to 8 bits like the
-dataset's depth images with Kinect-like read-out noise (:func:`camera_view`). The approach
+The camera is a top view by ray casting (:func:`heightmap`), formed into an 8-bit image like
+the dataset's depth images by :mod:`rsn.grasp.depth_model` (:func:`camera_view`). The approach
 (:func:`plan_approach`) is what OLG executes and RG starts from:
 
 * the pile's pose from :func:`rsn.grasp.pose.estimate_pose` on that image (the ground-truth
@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 import pybullet as pb
 
+from rsn.grasp.depth_model import depth_image
 from rsn.grasp.geometry import axis_angle, frame_from_axis
 from rsn.grasp.pose import PoseEstimate, estimate_pose
 from rsn.grasp.rig import SCENE_GROUPS
@@ -141,7 +142,7 @@ def camera_view(
     Returns
     -------
     depth : (H, W) uint8
-        ``offset + height_mm * levels_per_mm + N(0, noise)``, clipped to 1..255.
+        The image of ``camera["model"]`` (:func:`rsn.grasp.depth_model.depth_image`).
     mask : (H, W) bool
         The pile (ground truth, standing in for the segmentation).
     geometry : dict
@@ -166,9 +167,7 @@ def camera_view(
         resolution=camera["resolution"],
         within=within,
     )
-    levels = camera["depth_offset"] + height * 1000 * camera["depth_levels_per_mm"]
-    levels += noise_rng.normal(0.0, camera["depth_noise"], levels.shape)
-    depth = np.clip(np.round(levels), 1, 255).astype(np.uint8)
+    depth = depth_image(height, label, camera, noise_rng)
     return depth, np.isin(label, members), geometry
 
 

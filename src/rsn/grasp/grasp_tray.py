@@ -27,6 +27,7 @@ from tqdm import tqdm
 
 from rsn.grasp.calibration import calibrate, sensor_gains
 from rsn.grasp.control import Gains
+from rsn.grasp.depth_model import camera_settings
 from rsn.grasp.instruments import mayo_set
 from rsn.grasp.rig import RigParams, new_world
 from rsn.grasp.sigma import read_sigma_ref
@@ -62,6 +63,7 @@ def _protocols(settings: dict) -> tuple[list[str], list[str]]:
 def run(cfg: DictConfig) -> dict:
     """Stage entry: settle the trays, clear each under every protocol, write the outputs."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     settings, seed = grasp["tray"], int(cfg.seed)
     trays = int(settings["trays"])
     if trays < 1:

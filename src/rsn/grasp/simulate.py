@@ -33,6 +33,7 @@ from tqdm import tqdm
 
 from rsn.grasp.calibration import calibrate, sensor_gains
 from rsn.grasp.control import Gains
+from rsn.grasp.depth_model import camera_settings
 from rsn.grasp.instruments import TYPES
 from rsn.grasp.protocol import SceneSpec, run_scene
 from rsn.grasp.rig import RigParams
@@ -119,6 +120,7 @@ def relabel(results: list, grasp: dict) -> list:
 def run(cfg: DictConfig) -> dict:
     """Stage entry: calibrate, run every scene under every protocol, write the outputs."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     seed = int(cfg.seed)
     sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
     params = RigParams.from_config(grasp["rig"])

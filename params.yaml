@@ -258,7 +258,7 @@ grasp:
     - 2.0
     - 3.0
   camera:
-    model: ideal
+    model: kinect
     roi:
     - 0.26
     - 0.17
@@ -270,6 +270,7 @@ grasp:
     scenes_per_kind: 8
     hull_grow_px: 3
     ks_patches_per_scene: 10
+    ks_alpha: 0.05
     regions:
       margin_px: 6
       tray_band: 6
@@ -316,6 +317,9 @@ grasp:
       - 0.3
       - 0.4
       - 0.5
+      - 0.6
+      - 0.8
+      - 1.0
       blur_px:
       - 0.0
       - 0.5
@@ -330,16 +334,6 @@ grasp:
       - 5.0
       - 6.0
       steel_gain:
-      - 0.0
-      - 0.1
-      - 0.2
-      - 0.3
-      - 0.4
-      - 0.5
-      - 0.6
-      - 0.7
-      - 0.8
-      - 0.9
       - 1.0
       steel_bias_mm:
       - -4.0

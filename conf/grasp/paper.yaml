@@ -124,7 +124,7 @@ camera:
   # model: kinect = the image formation fitted on the dataset's depth images by stage
   # grasp_depth_model (blur, correlated noise, washed-out steel, holes, JPEG;
   # rsn.grasp.depth_model), ideal = the exact height plus white noise N(0, depth_noise).
-  model: ideal
+  model: kinect
   roi: [0.26, 0.17]
   resolution: 0.001
   depth_offset: 128
@@ -139,8 +139,10 @@ depth_model:
   # A rig pile's mask: the convex hull of its pixels grown by this much (px), as loose as the
   # dataset's hand-drawn LabelMe polygons.
   hull_grow_px: 3
-  # The KS test of the tray patches' noise draws this many patches per scene on each side.
+  # The KS test of the tray patches' noise draws this many patches per scene on each side; the
+  # model passes with every camera statistic in the real scenes' 95 % range and KS p > ks_alpha.
   ks_patches_per_scene: 10
+  ks_alpha: 0.05
   # The dataset's bare tray: the mayo mask eroded and the piles grown by margin_px, less what
   # stands more than tray_band levels off the tray's surface smoothed over smooth_px (towels).
   regions:
@@ -162,9 +164,12 @@ depth_model:
   grid:
     noise_levels: [0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.7, 3.0]
     noise_correlation_px: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0]
-    white_levels: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5]
+    white_levels: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0]
     blur_px: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0]
-    steel_gain: [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+    # Not identifiable: thin steel's read height is gain x 1.5-4 mm + bias, one number; and the
+    # dataset's packs stand out at least as far as the rig's under an exact camera (9.7 against
+    # 7.7 levels), so tall steel is not washed out. Fixed at 1; the bias is fitted.
+    steel_gain: [1.0]
     steel_bias_mm: [-4.0, -3.0, -2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0]
   # The real statistics' intervals: percentile bootstrap over the test half's scenes.
   bootstrap:

@@ -12,16 +12,24 @@
    scene's target pile of hemostats, scissors or Babcock forceps, flat or standing, settled),
    each masked like a hand-drawn LabelMe polygon (the convex hull of its pixels grown by
    ``hull_grow_px``). Fit and test scenes come from different streams.
-4. *Fit* (:func:`fit`), on the fit half's scene means only (no grasp outcome enters it): the
-   noise amplitude and correlation length on the tray statistics (patch noise, pixel noise,
-   autocorrelation), then in turn the blur on the depth edge rise and the steel's gain and
-   bias on the standouts, twice; the hole rates from the invalid shares; the JPEG quality is
-   the files'. Each by a grid search minimising the squared differences in units of the
-   real scenes' spread.
-5. *Match.* On the test half: each statistic's real mean with a percentile-bootstrap
-   interval over scenes (``bootstrap``), the synthetic test scenes' mean under the fitted and
-   the ideal camera, and whether it lies inside; a two-sample KS test of the tray patches'
-   noise (``ks_patches_per_scene`` patches drawn per scene on both sides).
+4. *Fit* (:func:`fit`), on the fit half's scene means only (no grasp outcome enters it):
+   the correlated and white noise on bare-tray images (patch noise, pixel noise,
+   autocorrelation; grid, then Nelder-Mead on the same noise draws); then, twice in turn, the
+   blur on the depth edge rise and the steel's read height on the isolated instruments'
+   standout (the grid's ``steel_gain`` candidates, the bias fitted); the hole rates from the
+   invalid share and its edge share (two probes, non-negative least squares); the JPEG
+   quality is the files'. Losses are squared differences in units of the real scenes' spread.
+5. *Match.* On the test half, per statistic: the real scenes' mean with a percentile-bootstrap
+   interval (``bootstrap``) and their 95 % range (2.5th-97.5th percentile over scenes), and
+   the synthetic test scenes' mean under the fitted and the ideal camera. A statistic
+   *matches* when the synthetic mean lies in the real scenes' 95 % range: the question is
+   whether the rig's image could be one of the dataset's, and a mean's interval is the wrong
+   yardstick for that (a perfect model, fitted on one half, falls outside the other half's
+   interval of the mean in about one statistic of six by sampling alone); whether it also lies
+   in the interval of the mean is reported beside it (``in_mean_interval``). Also a
+   two-sample KS test of the tray patches' noise (``ks_patches_per_scene`` patches drawn per
+   scene on both sides); the model passes when every statistic matches and KS p >
+   ``ks_alpha``.
 
 Outputs: ``paths.grasp_depth_model`` (``real``, ``synthetic``, ``match``, ``ks_p``,
 ``parameters``, ``jpeg_quality``, ``split``) and the figure ``depth_model.png`` (real and
@@ -60,12 +68,12 @@ from rsn.seeding import rng
 ISOLATED_CLASSES = ("scalpel", "retractor")
 PILE_TYPES = ("hemostat", "scissors", "babcock")
 NOISE_STATISTICS = ("patch_noise", "pixel_noise", *(f"autocorrelation_{lag}" for lag in ds.LAGS))
-# The steel is fitted on isolated flat instruments, whose true thickness is known; a pile's
-# standout is as much the pack's make-up (how many, how stacked) as the camera's.
-STEEL_STATISTICS = ("standout_isolated", "standout_isolated_spread")
+# Steel: the read height of thin isolated instruments. Checked, not fitted: a pack's standout
+# (as much the pack's make-up as the camera's) and the spread within an isolated pile's
+# polygon (6.4 levels on the dataset, 3 under either rig camera: the drape's folds under the
+# polygon, which the rig's flat tray does not have, pulled the bias to the grid's edge).
+STEEL_STATISTICS = ("standout_isolated",)
 REAL_ONLY = ("edge_rise_colour", "invalid_tray")
-# What the scene makes, not the camera: matched for the record, not a test of the model.
-SCENE_STATISTICS = ("standout_pile",)
 
 
 @dataclass(frozen=True)
@@ -275,7 +283,6 @@ def fit(
 
     shape = fields[0].height.shape
     bare = [Field(np.zeros(shape), np.full(shape, -1), np.ones(shape, bool), [])] * 4
-    isolated = [f for f in fields if f.piles[0][1]]
     noise = ("noise_levels", "noise_correlation_px", "white_levels")
     search(noise[:2], NOISE_STATISTICS, bare)
     search(noise[2:], NOISE_STATISTICS, bare)
@@ -283,8 +290,8 @@ def fit(
     steel = ("steel_gain", "steel_bias_mm")
     for _ in range(2):
         search(("blur_px",), ("edge_rise_depth",))
-        search(steel, STEEL_STATISTICS, isolated)
-    polish(steel, STEEL_STATISTICS, isolated)
+        search(steel, STEEL_STATISTICS)
+    polish(steel, STEEL_STATISTICS, fields)
     # Holes: each rate's invalid share and edge share are linear in it; two probes at known
     # rates give the 2 x 2 system for the rates that meet the real invalid and edge shares.
     holes = frozenset({"invalid_instrument", "invalid_edge_share"})
@@ -406,7 +413,10 @@ def run(cfg: DictConfig) -> dict:
     for name in ds.STATISTICS:
         values = table["test"][name]
         interval = _interval(values, resamples, confidence, stream)
+        finite = values[np.isfinite(values)]
+        scene_range = [float(v) for v in np.percentile(finite, [2.5, 97.5])]
         real_summary[name] = {
+            "range": scene_range,
             "mean": float(np.nanmean(values)),
             "interval": interval,
             "sd": float(np.nanstd(values)),
@@ -418,8 +428,11 @@ def run(cfg: DictConfig) -> dict:
         entry = {}
         for model, results in synthetic.items():
             mean = _means(results)[name]
-            entry[model] = {"mean": mean, "inside": bool(interval[0] <= mean <= interval[1])}
-        entry["of"] = "scene" if name in SCENE_STATISTICS else "camera"
+            entry[model] = {
+                "mean": mean,
+                "inside": bool(scene_range[0] <= mean <= scene_range[1]),
+                "in_mean_interval": bool(interval[0] <= mean <= interval[1]),
+            }
         match[name] = entry
     per_scene = int(model_cfg["ks_patches_per_scene"])
     ks_stream = rng(seed, "grasp", "depth-model", "ks")
@@ -434,8 +447,7 @@ def run(cfg: DictConfig) -> dict:
         "real": real_summary,
         "synthetic": {m: _means(r) for m, r in synthetic.items()},
         "passed": {
-            m: _inside(match, m) == sum(e["of"] == "camera" for e in match.values())
-            and ks[m] > 0.05
+            m: _inside(match, m) == len(match) and ks[m] > float(model_cfg["ks_alpha"])
             for m in synthetic
         },
         "match": match,
@@ -460,11 +472,11 @@ def run(cfg: DictConfig) -> dict:
             "ks_p_ideal": ks["ideal"],
             "inside_kinect": _inside(match, "kinect"),
             "inside_ideal": _inside(match, "ideal"),
-            "camera_statistics": sum(m["of"] == "camera" for m in match.values()),
+            "statistics": len(match),
         },
         "artifacts": [cfg.paths.grasp_depth_model],
     }
 
 
 def _inside(match: dict, model: str) -> int:
-    return sum(m[model]["inside"] for m in match.values() if m["of"] == "camera")
+    return sum(m[model]["inside"] for m in match.values())

@@ -537,6 +537,7 @@ stages:
       - src/rsn/grasp/traces.py
       - src/rsn/grasp/instruments.py
       - src/rsn/grasp/pose.py
+      - src/rsn/seeding.py
       - ${paths.grasp_traces}
       - ${paths.grasp_trials}
       - ${paths.grasp_sigma}
@@ -544,6 +545,7 @@ stages:
       # A real robot's force logs (grasp.source = logs): tracked, so new logs rerun the stage.
       - ${grasp.logs}
     params:
+      - seed
       - grasp.source
       - grasp.logs
       - grasp.analysis

@@ -193,13 +193,17 @@ grasp:
       scenes_per_type: 50
       batch_size: 10
     sensitivity:
-      scenes_per_type: 2
+      scenes_per_type: 8
       added_angles_deg:
       - 0
       - 3
       - 6
-      - 10
+      - 9
+      - 12
       - 15
+      protocols:
+      - olg
+      - rg
   source: sim
   logs: logs/grasp
   standing_fraction: 0.4
@@ -428,6 +432,7 @@ grasp:
     pile: 1
   analysis:
     confidence: 0.95
+    dose_resamples: 1000
     light_instrument: scalpel
 recognition:
   classes:

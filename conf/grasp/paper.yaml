@@ -13,9 +13,12 @@ studies:
   powered:
     scenes_per_type: 50
     batch_size: 10
+  # The dose-response study: OLG and RG at >= 6 levels of added orientation error with >= 40
+  # scenes per level (rsn.grasp.comparison.dose_response fits a logistic curve to each).
   sensitivity:
-    scenes_per_type: 2
-    added_angles_deg: [0, 3, 6, 10, 15]
+    scenes_per_type: 8
+    added_angles_deg: [0, 3, 6, 9, 12, 15]
+    protocols: [olg, rg]
 # Where grasp_analyse reads traces: "sim" = the rig's (paths.grasp_traces), "logs" = a folder
 # of real force logs in the same format (rsn.grasp.traces), given in `logs`. The folder is a
 # DVC dependency of grasp_analyse (dvc.yaml `${grasp.logs}`; a path outside the repository works
@@ -277,6 +280,9 @@ figure:
 analysis:
   # Coverage of every interval: Wilson on each rate, Newcombe's on each paired difference.
   confidence: 0.95
+  # The dose-response curves' intervals: percentile bootstrap over each level's scenes
+  # (rsn.grasp.comparison.dose_response), this many resamples.
+  dose_resamples: 1000
   # The type whose share of all false alarms is reported ("62% of all the false alarms ...
   # occurred when picking the scalpel, since it is one of the lightest instruments").
   light_instrument: scalpel

@@ -51,6 +51,8 @@ grasp:
     sensitivity:
       scenes_per_type: 1
       added_angles_deg: [0, 15]
+  analysis:
+    dose_resamples: 100
   # Two trays on a small budget: 3 attempts each (0.1 x 31).
   tray:
     trays: 2

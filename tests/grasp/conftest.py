@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import cv2
@@ -30,12 +31,44 @@ def grasp_config(tmp_path: Path):
         return compose(config_name="config", overrides=overrides)
 
 
+# A kinect camera for tests that look without running grasp_depth_model: the stage's fit on
+# the dataset, rounded (any valid parameters would do; these keep the tests' scenes realistic).
+KINECT = {
+    "steel_gain": 1.0,
+    "steel_bias_mm": -3.35,
+    "blur_px": 1.5,
+    "noise_levels": 1.8,
+    "noise_correlation_px": 2.6,
+    "white_levels": 0.48,
+    "invalid_edge": 0.016,
+    "invalid_core": 0.0,
+    "edge_px": 3,
+    "jpeg_quality": 95,
+}
+
+
 @pytest.fixture(scope="session")
 def rig_grasp() -> dict:
-    """The composed ``grasp`` config (full profile) as a plain dict."""
+    """The composed ``grasp`` config (full profile) as a plain dict, its camera with
+    :data:`KINECT` (what :func:`rsn.grasp.depth_model.camera_settings` gives a stage)."""
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(config_name="config")
-    return OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp["camera"]["kinect"] = dict(KINECT)
+    return grasp
+
+
+@pytest.fixture
+def write_depth_model():
+    """Stand in for stage grasp_depth_model: writes :data:`KINECT` at a config's
+    ``paths.grasp_depth_model``."""
+
+    def write(cfg) -> None:
+        path = Path(cfg.paths.grasp_depth_model)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps({"parameters": KINECT}))
+
+    return write
 
 
 @pytest.fixture(scope="session")

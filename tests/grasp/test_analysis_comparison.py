@@ -3,11 +3,13 @@
 import functools
 import math
 
+import numpy as np
+import pandas as pd
 import pytest
 from scipy import stats
 from trace_factory import study_trace
 
-from rsn.grasp.comparison import paired_comparison, per_type_p, sensitivity_curve
+from rsn.grasp.comparison import dose_response, paired_comparison, per_type_p, sensitivity_curve
 from rsn.grasp.outcomes import trial_outcomes
 from rsn.grasp.statistics import paired_difference_interval, wilson_interval
 from rsn.grasp.summary import per_instrument_table, protocol_summary
@@ -160,3 +162,55 @@ def test_the_papers_t_test_uses_every_trial_not_only_the_pairs():
     expected = stats.ttest_rel(rg, olg, alternative="greater").pvalue
     assert per_type_p(fewer) == pytest.approx(expected)
     assert per_type_p(outcomes[outcomes["protocol"] == "rg"]) is None
+
+
+def _dose_rows(intercepts: dict, slope: float, scenes: int) -> pd.DataFrame:
+    # Trials whose success follows a known logistic curve per protocol, paired by scene.
+    stream = np.random.default_rng(7)
+    rows = []
+    for angle in (0.0, 3.0, 6.0, 9.0, 12.0, 15.0):
+        for scene in range(scenes):
+            for protocol, intercept in intercepts.items():
+                rate = 1 / (1 + np.exp(-(intercept + slope * angle)))
+                rows.append(
+                    {
+                        "study": "sensitivity",
+                        "instrument": "babcock",
+                        "added_angle_deg": angle,
+                        "scene": scene,
+                        "protocol": protocol,
+                        "success": bool(stream.random() < rate),
+                        "false_alarm": False,
+                        "batch": 0,
+                    }
+                )
+    return pd.DataFrame(rows)
+
+
+def test_dose_response_recovers_a_known_logistic_curve_and_its_crossing():
+    rows = _dose_rows({"olg": 3.0, "rg": 4.0}, -0.3, scenes=400)
+    dose = dose_response(rows, target_rate=0.64, confidence=0.95, resamples=200, seed=0)
+    assert dose["olg"]["slope"] == pytest.approx(-0.3, abs=0.05)
+    assert dose["olg"]["intercept"] == pytest.approx(3.0, abs=0.3)
+    crossing = (np.log(0.64 / 0.36) - 3.0) / -0.3  # 8.1 degrees
+    assert dose["olg_error_at_paper_rate"] == pytest.approx(crossing, abs=0.8)
+    low, high = dose["olg_error_at_paper_rate_ci"]
+    assert low < crossing < high and high - low < 3
+    again = dose_response(rows, target_rate=0.64, confidence=0.95, resamples=200, seed=0)
+    assert again == dose  # seeded
+
+
+def test_dose_response_has_no_crossing_when_olg_does_not_fall():
+    rows = _dose_rows({"olg": 3.0, "rg": 4.0}, 0.0, scenes=50)
+    dose = dose_response(rows, target_rate=0.64, confidence=0.95, resamples=50, seed=0)
+    assert dose["olg_error_at_paper_rate"] is None
+    assert (
+        dose_response(
+            rows[rows["added_angle_deg"] == 0],
+            target_rate=0.64,
+            confidence=0.95,
+            resamples=10,
+            seed=0,
+        )
+        is None
+    )

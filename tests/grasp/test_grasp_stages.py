@@ -17,8 +17,10 @@ def test_simulate_without_sigma_is_a_clear_error(stage_config):
 
 
 @pytest.mark.slow  # five scenes, ~30 s of CPU; test_grasp_protocol has the fast paired one
-def test_calibrate_sigma_then_simulate_paired_studies(stage_config):
-    sigma = calibrate_sigma.run(stage_config("grasp_calibrate_sigma", "grasp.validation.scenes=4"))
+def test_calibrate_sigma_then_simulate_paired_studies(stage_config, write_depth_model):
+    sigma_cfg = stage_config("grasp_calibrate_sigma", "grasp.validation.scenes=4")
+    write_depth_model(sigma_cfg)
+    sigma = calibrate_sigma.run(sigma_cfg)
     assert sigma["metrics"]["scenes"] == 4 and sigma["metrics"]["sigma_ref"] > 0
     cfg = stage_config(
         "grasp_simulate",

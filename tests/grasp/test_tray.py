@@ -118,7 +118,9 @@ def tray_zero(rig_grasp):
         pb.disconnect(client)
 
 
-def test_windowed_view_plans_as_the_full_view(rig_grasp, tray_zero):
+@pytest.mark.parametrize("model", ["ideal", "kinect"])
+def test_windowed_view_plans_as_the_full_view(rig_grasp, tray_zero, model):
+    camera = {**rig_grasp["camera"], "model": model}
     params = RigParams.from_config(rig_grasp["rig"])
     client = new_world(params)
     try:
@@ -129,15 +131,15 @@ def test_windowed_view_plans_as_the_full_view(rig_grasp, tray_zero):
             for margin in (None, 0.01):
                 stream = rng(1, "test", pile)
                 depth, mask, geometry = camera_view(
-                    client, bodies, members, rig_grasp["camera"], stream, margin=margin
+                    client, bodies, members, camera, stream, margin=margin
                 )
                 plan = plan_approach(
                     depth, mask, geometry, rig_grasp, 0.0082, stream, added_angle_deg=0, name="t"
                 )
                 plans.append((plan.aim, plan.rotation, plan.standing, mask))
             (aim, rotation, standing, mask), windowed = plans
-            # Canny's hysteresis links edges across the window's border, and Bullet's batched
-            # rays miss a grazing hit now and then: the plans differ by microns, not more.
+            # Bullet's batched rays miss a grazing hit now and then: the plans differ by
+            # microns, not more (Canny runs on the pile's neighbourhood only).
             np.testing.assert_allclose(windowed[0], aim, atol=1e-4)
             np.testing.assert_allclose(windowed[1], rotation, atol=2e-3)
             assert windowed[2] == standing

@@ -12,17 +12,18 @@ from rsn.grasp.tray_figures import REMAINING, SNAPSHOTS
 from rsn.grasp.tray_metrics import CAUSES
 
 
-def _sigma(cfg) -> None:
+def _sigma(cfg, write_depth_model) -> None:
     Path(cfg.paths.grasp_sigma).parent.mkdir(parents=True, exist_ok=True)
     Path(cfg.paths.grasp_sigma).write_text(json.dumps({"sigma_ref": 0.0082}))
+    write_depth_model(cfg)
 
 
 @pytest.mark.slow  # two trays x two protocols x 3 attempts in the rig, ~20 s of CPU
-def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config):
+def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config, write_depth_model):
     cfg = stage_config(
         "grasp_tray", "grasp.tray.protocols=[olg,rg]", "grasp.tray.attempts_per_instrument=0.1"
     )
-    _sigma(cfg)
+    _sigma(cfg, write_depth_model)
     grasp_tray.run(cfg)
     attempts = pd.read_csv(cfg.paths.grasp_tray_attempts, keep_default_na=False)
     assert set(attempts["protocol"]) == {"olg", "rg"}
@@ -42,9 +43,9 @@ def test_tray_stage_clears_paired_trays_and_reports_every_protocol(stage_config)
     assert (folder / SNAPSHOTS).stat().st_size > 5_000 and (folder / REMAINING).is_file()
 
 
-def test_tray_stage_needs_a_protocol(stage_config):
+def test_tray_stage_needs_a_protocol(stage_config, write_depth_model):
     cfg = stage_config("grasp_tray", "grasp.tray.protocols=[]")
-    _sigma(cfg)
+    _sigma(cfg, write_depth_model)
     with pytest.raises(ValueError, match="grasp.tray.protocols is empty"):
         grasp_tray.run(cfg)
 

@@ -135,9 +135,9 @@ def camera_view(
     With `margin` (m), rays are cast only within the pile's bounding box grown by `margin`
     (elsewhere the image shows the bare tray), for a fraction of the rays: the pose estimate
     and the approach read the pile's pixels and a few around them, so they see the same image
-    there (only Canny's hysteresis, which links edges across the whole image, and a grazing
-    ray that Bullet's batch resolves differently move it: microns at the aim, a pixel of the
-    mask, on the tray test).
+    there as long as `margin` exceeds the camera's reach across pixels (the kinect model's
+    blur and its 8 x 8 JPEG blocks: a few pixels); only a grazing ray that Bullet's batch
+    resolves differently moves it (microns at the aim, a pixel of the mask, on the tray test).
 
     Returns
     -------

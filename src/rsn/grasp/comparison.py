@@ -28,6 +28,7 @@ import pandas as pd
 from rsn.grasp.outcomes import PAIR_KEY
 from rsn.grasp.statistics import mcnemar_p, paired_difference_interval, per_type_t_test
 from rsn.grasp.summary import failure_counts, interval, misalignment
+from rsn.seeding import rng
 
 PROTOCOLS = ("rg", "olg")
 
@@ -128,6 +129,105 @@ def sensitivity_curve(rows: pd.DataFrame, *, confidence: float = 0.95) -> list[d
             }
         )
     return curve
+
+
+def dose_response(
+    rows: pd.DataFrame,
+    *,
+    target_rate: float,
+    confidence: float,
+    resamples: int,
+    seed: int,
+) -> dict | None:
+    """A logistic curve of success against added orientation error, per protocol.
+
+    ``P(success) = 1 / (1 + exp(-(a + b x)))`` by maximum likelihood on the trials (x in
+    degrees), and the added error at which OLG's curve falls to `target_rate` (the paper's
+    0.64): ``x* = (logit(target_rate) - a) / b``. Intervals: percentile bootstrap over the
+    scenes, resampled within each level (the scenes are the unit: a scene's protocols are
+    paired), `resamples` draws from ``rng(seed, "grasp", "dose-response")``.
+
+    Parameters
+    ----------
+    rows : pandas.DataFrame
+        Trials of the sensitivity study (``added_angle_deg``, ``protocol``, ``success`` and
+        the scene key).
+
+    Returns
+    -------
+    dict or None
+        ``{levels, protocol: {intercept, slope, fitted: [rate per level], slope_ci},
+        olg_error_at_paper_rate, olg_error_at_paper_rate_ci, target_rate}``; ``x*`` is None
+        when OLG's fitted curve does not fall (slope >= 0) or never reaches `target_rate`
+        within four times the largest level. None without two levels.
+    """
+    rows = rows[rows["protocol"].isin(PROTOCOLS)]
+    levels = sorted(rows["added_angle_deg"].unique()) if len(rows) else []
+    if len(levels) < 2:
+        return None
+    pairs = {angle: _pairs(group, PROTOCOLS)[0] for angle, group in rows.groupby("added_angle_deg")}
+    stream = rng(seed, "grasp", "dose-response")
+
+    def fit_all(samples: dict) -> dict:
+        out = {}
+        for protocol in PROTOCOLS:
+            x = np.concatenate([np.full(len(p), a) for a, p in samples.items()])
+            y = np.concatenate([p[f"success_{protocol}"].to_numpy(float) for p in samples.values()])
+            out[protocol] = _logistic(x, y)
+        return out
+
+    point = fit_all(pairs)
+    draws = []
+    for _ in range(resamples):
+        sample = {a: p.iloc[stream.integers(0, len(p), len(p))] for a, p in pairs.items()}
+        draws.append(fit_all(sample))
+    tail = (1 - confidence) / 2 * 100
+
+    def band(values):
+        values = np.asarray([v for v in values if v is not None and np.isfinite(v)])
+        if values.size < 0.5 * resamples:
+            return None
+        return [float(np.percentile(values, tail)), float(np.percentile(values, 100 - tail))]
+
+    limit = 4 * max(levels)
+    crossing = _crossing(point["olg"], target_rate, limit)
+    result = {"levels": [float(a) for a in levels], "target_rate": target_rate}
+    for protocol in PROTOCOLS:
+        a, b = point[protocol]
+        result[protocol] = {
+            "intercept": a,
+            "slope": b,
+            "fitted": [float(1 / (1 + np.exp(-(a + b * x)))) for x in levels],
+            "slope_ci": band([d[protocol][1] for d in draws]),
+        }
+    result["olg_error_at_paper_rate"] = crossing
+    result["olg_error_at_paper_rate_ci"] = band(
+        [_crossing(d["olg"], target_rate, limit) for d in draws]
+    )
+    return result
+
+
+def _logistic(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    # Maximum likelihood by Newton's method (a small ridge keeps a separable sample finite).
+    design = np.column_stack([np.ones_like(x), x])
+    beta = np.zeros(2)
+    for _ in range(50):
+        p = 1 / (1 + np.exp(-(design @ beta)))
+        gradient = design.T @ (y - p) - 1e-6 * beta
+        hessian = design.T @ (design * (p * (1 - p))[:, None]) + 1e-6 * np.eye(2)
+        step = np.linalg.solve(hessian, gradient)
+        beta += step
+        if np.abs(step).max() < 1e-10:
+            break
+    return float(beta[0]), float(beta[1])
+
+
+def _crossing(coefficients: tuple[float, float], rate: float, limit: float) -> float | None:
+    a, b = coefficients
+    if b >= 0:
+        return None
+    x = (np.log(rate / (1 - rate)) - a) / b
+    return float(x) if 0 <= x <= limit else None
 
 
 def _paired_outcome(pairs: pd.DataFrame, outcome: str, protocols, *, confidence: float) -> dict:

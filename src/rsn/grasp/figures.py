@@ -193,21 +193,34 @@ def sensing_figure(
     save_figure(figure, path)
 
 
-def sensitivity_figure(path: str | os.PathLike, curve: Sequence[dict]) -> None:
+def sensitivity_figure(
+    path: str | os.PathLike,
+    curve: Sequence[dict],
+    dose: dict | None = None,
+    *,
+    paper: dict | None = None,
+) -> None:
     """Success of RG and OLG against the orientation error added to the pose, with Wilson
-    95 % intervals.
+    95 % intervals, the fitted logistic curves and the paper's two rates.
 
     Parameters
     ----------
     curve : sequence of dict
         :func:`rsn.grasp.comparison.sensitivity_curve` entries; empty when the run has no
         sensitivity study (the figure says so).
+    dose : dict or None
+        :func:`rsn.grasp.comparison.dose_response`: its curves are drawn, and where OLG's
+        falls to the paper's rate.
+    paper : dict or None, keyword-only
+        ``{"rg": rate, "olg": rate}``: the paper's rates, drawn as horizontal lines (it added
+        no error: they are what its robot's own pose error gave).
     """
-    figure, axis = new_figure(figsize=(6, 4))
+    figure, axis = new_figure(figsize=(6.5, 4.2))
     if not curve:
         _not_measured(figure, axis, path, "no sensitivity study in this run")
         return
     angles = np.array([level["added_angle_deg"] for level in curve])
+    grid = np.linspace(0, angles.max(), 100)
     for shift, (protocol, (name, colour)) in zip(
         (-0.15, 0.15), PROTOCOL_STYLE.items(), strict=True
     ):
@@ -220,18 +233,34 @@ def sensitivity_figure(path: str | os.PathLike, curve: Sequence[dict]) -> None:
             angles + shift,
             rate,
             yerr=[rate - low, high - rate],
-            fmt="o-",
+            fmt="o",
             color=colour,
             capsize=3,
             label=name,
         )
+        if dose is not None:
+            a, b = dose[protocol]["intercept"], dose[protocol]["slope"]
+            axis.plot(grid, 1 / (1 + np.exp(-(a + b * grid))), "-", color=colour, lw=1)
+        if paper is not None and protocol in paper:
+            axis.axhline(paper[protocol], color=colour, ls=":", lw=1)
+            axis.text(
+                grid[-1],
+                paper[protocol],
+                f" paper {protocol.upper()}",
+                color=colour,
+                fontsize=7,
+                va="center",
+                ha="left",
+            )
+    if dose is not None and dose.get("olg_error_at_paper_rate") is not None:
+        axis.axvline(dose["olg_error_at_paper_rate"], color="grey", ls="--", lw=0.8)
     pairs = ", ".join(str(level["n_per_protocol"]) for level in curve)
     axis.set_xticks(angles)
     axis.set_ylim(0, 1.05)
     axis.set_xlabel("orientation error added to the pose estimate (deg)")
     axis.set_ylabel("pick success rate")
-    axis.set_title(f"Sensitivity to orientation error (scenes per level: {pairs})", fontsize=10)
-    axis.legend(fontsize=8)
+    axis.set_title(f"Dose-response to orientation error (scenes per level: {pairs})", fontsize=10)
+    axis.legend(fontsize=8, loc="lower left")
     save_figure(figure, path)
 
 

@@ -18,8 +18,11 @@ Outputs, ``paths.grasp_metrics`` (headline-sized)::
      (rsn.grasp.comparison) or None, "powered_protocols": {protocol: protocol_summary of the
      powered study}, "powered_arg": paired_comparison of RG against the adaptive ARG in the
      powered study (McNemar on double picks and on success) or None,
-     "sensitivity": [sensitivity_curve levels],
-     "sensing": sensing_errors headline or None, "source", "paper", "figure8_trial", ...}
+     "sensitivity": [sensitivity_curve levels], "dose_response": the logistic curves and
+     OLG's added error at the paper's OLG rate (rsn.grasp.comparison.dose_response) or None,
+     "sensing": sensing_errors headline or None, "normal_error_deg": {true pose: {"n",
+     "optical", "approach": {"median", "p90"}}} of the powered study's approaches (sim only,
+     from the trial table) or None, "source", "paper", "figure8_trial", ...}
 
 ``paths.grasp_reports/details.json`` (per batch, per type, per surface),
 ``paths.grasp_reports/per_instrument.csv`` (Figure 13's data) and the figures in
@@ -32,10 +35,16 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from omegaconf import DictConfig, OmegaConf
 
-from rsn.grasp.comparison import paired_comparison, per_type_p, sensitivity_curve
+from rsn.grasp.comparison import (
+    dose_response,
+    paired_comparison,
+    per_type_p,
+    sensitivity_curve,
+)
 from rsn.grasp.figure8 import contact_peaks, figure8_trace
 from rsn.grasp.figures import sensing_figure, sensitivity_figure, success_figure, trace_figure
 from rsn.grasp.outcomes import trial_outcomes, with_true_pose
@@ -85,15 +94,29 @@ def run(cfg: DictConfig) -> dict:
             metrics["powered_arg"], details["powered_arg"] = paired_comparison(
                 powered, confidence=confidence, light_instrument=light, protocols=("rg", "arg")
             )
-    metrics["sensitivity"] = sensitivity_curve(
-        studies.get("sensitivity", outcomes.iloc[:0]), confidence=confidence
+    sensitivity = studies.get("sensitivity", outcomes.iloc[:0])
+    metrics["sensitivity"] = sensitivity_curve(sensitivity, confidence=confidence)
+    metrics["dose_response"] = dose_response(
+        sensitivity,
+        target_rate=float(cfg.report.paper.grasping.success_rate.olg),
+        confidence=confidence,
+        resamples=int(settings.dose_resamples),
+        seed=int(cfg.seed),
     )
     figures = Path(cfg.paths.grasp_figures)
     metrics["sensing"], details["sensing_per_surface"] = _sensing(
         cfg, figures / "sensing_bench.png"
     )
-    sensitivity_figure(figures / "sensitivity.png", metrics["sensitivity"])
+    sensitivity_figure(
+        figures / "sensitivity.png",
+        metrics["sensitivity"],
+        metrics["dose_response"],
+        paper=dict(cfg.report.paper.grasping.success_rate),
+    )
     metrics.update(_sigma(Path(cfg.paths.grasp_sigma)))
+    metrics["normal_error_deg"] = (
+        _normal_errors(trials_path) if cfg.grasp.source == "sim" and trials_path.is_file() else None
+    )
     per_instrument = per_instrument_table(
         outcomes[outcomes["study"] != "sensitivity"], confidence=confidence
     )
@@ -148,6 +171,28 @@ def _sensing(cfg: DictConfig, figure: Path) -> tuple[dict | None, dict | None]:
         headline, per_surface = sensing_errors(bench, max_tilt_deg=max_tilt)
     sensing_figure(figure, bench, max_tilt_deg=max_tilt)
     return headline, per_surface
+
+
+def _normal_errors(trials_path: Path) -> dict | None:
+    # The optical approach's error against the target's true face normal, per true pose, on the
+    # powered study's scenes (one approach per scene, shared by the protocols): the depth
+    # estimate alone (optical) and with the hand-eye error on top (approach), median and p90.
+    # None for a table without them (one that records only the true pose).
+    trials = pd.read_csv(trials_path)
+    needed = {"study", "instrument", "scene", "true_pose", "optical_error_deg", "pose_error_deg"}
+    if not needed <= set(trials.columns):
+        return None
+    scenes = trials[trials["study"] == "powered"].drop_duplicates(["instrument", "scene"])
+    out = {}
+    for pose, rows in scenes.groupby("true_pose", sort=True):
+        out[pose] = {"n": len(rows)}
+        for name, column in (("optical", "optical_error_deg"), ("approach", "pose_error_deg")):
+            values = rows[column].to_numpy(float)
+            out[pose][name] = {
+                "median": float(np.median(values)),
+                "p90": float(np.percentile(values, 90)),
+            }
+    return out
 
 
 def _sigma(path: Path) -> dict:

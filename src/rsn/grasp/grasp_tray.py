@@ -63,7 +63,6 @@ def _protocols(settings: dict) -> tuple[list[str], list[str]]:
 def run(cfg: DictConfig) -> dict:
     """Stage entry: settle the trays, clear each under every protocol, write the outputs."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
-    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     settings, seed = grasp["tray"], int(cfg.seed)
     trays = int(settings["trays"])
     if trays < 1:
@@ -72,6 +71,7 @@ def run(cfg: DictConfig) -> dict:
     if not_run:
         log.warning("grasp_tray: protocols %s are not implemented here; not run", not_run)
     sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     params = RigParams.from_config(grasp["rig"])
     gains = sensor_gains(seed, params.sensor_gain_spread)
     calibration = calibrate(

@@ -1,6 +1,7 @@
 """Pose of a segmented pile (paper, "Pose Estimation", Figure 6).
 
-1. Edges of the instruments (Canny on a grey image inside the pile) and line segments on them
+1. Edges of the instruments (Canny on a grey image around the pile, kept inside it) and line
+   segments on them
    (probabilistic Hough transform); a majority vote over the segments' directions gives the
    pile's dominant direction: each segment votes for every direction within half a bin
    (``angle_bin_deg``) of its own, and the supporters of the most voted one are averaged.
@@ -108,8 +109,7 @@ def estimate_pose(
     if grey.ndim == 3:
         grey = cv2.cvtColor(grey, cv2.COLOR_BGR2GRAY)
     inside = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
-    edges = cv2.Canny(np.ascontiguousarray(grey, dtype=np.uint8), canny_low, canny_high)
-    edges[~inside] = 0
+    edges = _edges_near(np.ascontiguousarray(grey, dtype=np.uint8), inside, canny_low, canny_high)
     lines = cv2.HoughLinesP(
         edges,
         1,
@@ -145,6 +145,21 @@ def estimate_pose(
         lines=lines,
         from_hough=bool(len(lines)),
     )
+
+
+def _edges_near(grey: np.ndarray, inside: np.ndarray, low: int, high: int) -> np.ndarray:
+    # Canny on the pile's neighbourhood only (its box and the Sobel's reach), so that its
+    # hysteresis cannot link the pile's weak edges through what lies far outside it: the
+    # same pile gives the same edges whatever else the image shows.
+    rows, cols = np.nonzero(inside)
+    top, left = max(rows.min() - 2, 0), max(cols.min() - 2, 0)
+    bottom, right = rows.max() + 3, cols.max() + 3
+    edges = np.zeros(grey.shape, np.uint8)
+    edges[top:bottom, left:right] = cv2.Canny(
+        np.ascontiguousarray(grey[top:bottom, left:right]), low, high
+    )
+    edges[~inside] = 0
+    return edges
 
 
 def _vote(lines: np.ndarray, bin_deg: float) -> np.ndarray:

@@ -14,7 +14,8 @@ A scene (paper, "Reactive Grasping Protocol" and experiment):
    instruments on the pad are the outcome (success: at least one; false alarm: more).
 
 Per trial: ``misalignment_deg``, the angle between the magnet face and the target's face at
-switch-on, and ``failure``, the first thing that went wrong (:data:`FAILURES`).
+switch-on (NaN when the face does not reach the target: no alignment to speak of), and
+``failure``, the first thing that went wrong (:data:`FAILURES`).
 """
 
 from __future__ import annotations
@@ -126,6 +127,11 @@ def run_scene(
             "pose_error_deg": float(
                 np.degrees(
                     angle_between(approach.rotation[:, 2], target_normal, unsigned_axis=True)
+                )
+            ),
+            "optical_error_deg": float(
+                np.degrees(
+                    angle_between(approach.estimated_normal, target_normal, unsigned_axis=True)
                 )
             ),
         }
@@ -326,11 +332,16 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
             press(effector, log, calibration, gains, limit=0.004)
             corrections = servo_flush(effector, log, calibration, gains)
     face, disc = effector.actual_face()
-    misalignment = float(
-        np.degrees(angle_between(disc[:, 2], _face_normal(client, target), unsigned_axis=True))
-    )
     faced = effector.face_contact()
     under = bool(np.any((faced.bodies == target) & (faced.gaps < effector.params.magnet.reach)))
+    # Only where the face touches the target is there an alignment to speak of.
+    misalignment = (
+        float(
+            np.degrees(angle_between(disc[:, 2], _face_normal(client, target), unsigned_axis=True))
+        )
+        if under
+        else float("nan")
+    )
     moved = np.linalg.norm(
         np.asarray(pb.getBasePositionAndOrientation(target, physicsClientId=client)[0])[:2]
         - before[:2]

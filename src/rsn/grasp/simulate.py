@@ -8,9 +8,10 @@ under every protocol from the same settled start with the same pose error (the p
 * ``paper``: the paper's row, ``grasp.trials_per_instrument`` (10) scenes per type: the
   powered study's first 10 scenes per type, relabelled (the same simulation; so the paper row
   is a subset of the powered study, not independent of it);
-* ``sensitivity``: ``scenes_per_type`` scenes per type at each added orientation error of
-  ``added_angles_deg`` (:mod:`rsn.grasp.camera`); its zero level is the powered study's first
-  scenes, relabelled, and its other levels have their own scenes.
+* ``sensitivity``: the dose-response study, ``scenes_per_type`` scenes per type at each added
+  orientation error of ``added_angles_deg`` (:mod:`rsn.grasp.camera`) under its own
+  ``protocols`` (OLG and RG); its zero level is the powered study's first scenes,
+  relabelled, and its other levels have their own scenes.
 
 Scenes come from one stream per study (``rng(seed, "grasp", "scene", study, type, scene)``)
 and run in parallel (joblib over ``cfg.jobs``, which never changes a result: each scene is
@@ -79,6 +80,14 @@ def scene_specs(grasp: dict) -> list[SceneSpec]:
     return specs
 
 
+def _protocols(spec: SceneSpec, grasp: dict) -> list[str]:
+    # The sensitivity (dose-response) study compares OLG and RG only
+    # (grasp.studies.sensitivity.protocols); every other study runs grasp.protocols.
+    if spec.study == "sensitivity":
+        return [p for p in grasp["protocols"] if p in grasp["studies"]["sensitivity"]["protocols"]]
+    return list(grasp["protocols"])
+
+
 def _counts(grasp: dict) -> dict[str, int]:
     studies = grasp["studies"]
     counts = {
@@ -120,9 +129,9 @@ def relabel(results: list, grasp: dict) -> list:
 def run(cfg: DictConfig) -> dict:
     """Stage entry: calibrate, run every scene under every protocol, write the outputs."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
-    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     seed = int(cfg.seed)
     sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
     params = RigParams.from_config(grasp["rig"])
     gains = sensor_gains(seed, params.sensor_gain_spread)
     calibration = calibrate(
@@ -131,7 +140,9 @@ def run(cfg: DictConfig) -> dict:
     specs = scene_specs(grasp)
     start = time.perf_counter()
     scenes = Parallel(n_jobs=int(cfg.jobs))(
-        delayed(run_scene)(spec, grasp["protocols"], grasp, seed, calibration, gains, sigma_ref)
+        delayed(run_scene)(
+            spec, _protocols(spec, grasp), grasp, seed, calibration, gains, sigma_ref
+        )
         for spec in tqdm(specs, desc="grasp scenes")
     )
     wall = time.perf_counter() - start

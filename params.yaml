@@ -360,6 +360,8 @@ recognition:
     outlier_sigmas: 3.0
     iterations: 2
     denoise_px: 5
+    shading_window_px: 41
+    shading_scale: 4
     var_threshold: 45
     smooth_px: 7
   roi:
@@ -405,8 +407,8 @@ recognition:
     resamples: 2000
   robustness:
     candidates:
-    - ring
     - robust
+    - shading
     images_per_original: 2
     inner_folds: 3
     perturbations:
@@ -454,13 +456,40 @@ recognition:
       - 4
       - 8
       - 16
+      shadow_hard:
+      - 0.2
+      - 0.4
+      - 0.6
+      shadow_soft:
+      - 0.2
+      - 0.4
+      - 0.6
+      gradient:
+      - 0.2
+      - 0.4
+      - 0.6
+      specular:
+      - 0.3
+      - 0.6
+      - 1.0
+      colour_temp:
+      - 0.05
+      - 0.1
+      - 0.2
     goal:
       padding_kinds:
       - pad_replicate
       - pad_flat
       padding_min: 0.95
       middle_min: 0.93
-      clean_min: 0.97
+      clean_min: 0.98
+      lighting_kinds:
+      - shadow_hard
+      - shadow_soft
+      - gradient
+      - specular
+      - colour_temp
+      lighting_strongest_min: 0.85
 report:
   claims_rule: A level is reproduced when the paper's number lies inside our 95% interval
     and the interval is no wider than the claim's tolerance, or when the whole interval
@@ -1054,15 +1083,21 @@ report:
     - label: worst middle-strength cell accuracy (chosen)
       paper: null
       key: chosen.goal.middle_worst.accuracy
-    - label: clean accuracy, ring method (before)
+    - label: worst middle-strength lighting cell accuracy (chosen)
       paper: null
-      key: methods.ring.clean.accuracy
-    - label: worst padding cell accuracy, ring (before)
+      key: chosen.goal.lighting_middle_worst.accuracy
+    - label: worst strongest lighting cell accuracy (chosen)
       paper: null
-      key: methods.ring.goal.padding_worst.accuracy
-    - label: worst middle-strength cell accuracy, ring (before)
+      key: chosen.goal.lighting_strongest_worst.accuracy
+    - label: clean accuracy, robust method (before issue 23)
       paper: null
-      key: methods.ring.goal.middle_worst.accuracy
+      key: methods.robust.clean.accuracy
+    - label: worst middle-strength lighting cell accuracy, robust (before)
+      paper: null
+      key: methods.robust.goal.lighting_middle_worst.accuracy
+    - label: worst strongest lighting cell accuracy, robust (before)
+      paper: null
+      key: methods.robust.goal.lighting_strongest_worst.accuracy
   - name: Data augmentation (our sets against the authors')
     metrics: reports/augment/segmentation.json
     config: augment

@@ -78,6 +78,11 @@ recognition:
       blur: [2.0]
       jpeg: [60]
       noise: [8]
+      shadow_hard: [0.4]
+      shadow_soft: [0.4]
+      gradient: [0.4]
+      specular: [0.6]
+      colour_temp: [0.1]
   # The whole-image HOG's length drives the evaluation's cost (AdaBoost, SVMs): smoke checks
   # the plumbing with a shorter one (720-d instead of 1,728-d).
   hog:

@@ -26,8 +26,13 @@ background:
   fit_step_px: 4
   outlier_sigmas: 3.0
   iterations: 2
-  # robust only: side of the median filter the picture passes before the model.
+  # robust and shading: side of the median filter the picture passes before the model.
   denoise_px: 5
+  # shading only (issue 23): the picture is divided by its own light, a median of this side
+  # (px) computed on the picture shrunk `shading_scale` times. 41 px is over twice the widest
+  # instrument part (~15 px, the box joints) and below the shadows (>= 0.2 of the pad's side).
+  shading_window_px: 41
+  shading_scale: 4
   # MOG2 varThreshold (squared Mahalanobis distance). OpenCV's default 16 keeps the pad's
   # wrinkles in darkened (PCA-lit) images; 45 was chosen by eye on a dozen hard images (dark,
   # overexposed, steel rings), never on accuracy.
@@ -91,15 +96,21 @@ bootstrap:
 # Stage recognize_robustness: the search's best feature with its classifier, trained on clean
 # training folds, scored on perturbed test images (rsn.recognition.perturb), for every
 # background `candidates` method and for the one chosen per outer fold by `inner_folds`-fold
-# grouped CV of its training folds (the first candidate wins ties).
+# grouped CV of its training folds (the first candidate wins ties). `ring` (issue 12's before)
+# left the candidates with issue 23: every candidate costs the whole grid, and the stage's
+# budget (4 min) holds two; its last table is in the README.
 robustness:
-  candidates: [ring, robust]
+  candidates: [robust, shading]
   # Variants per original perturbed (a seeded draw of its 32): 200 images per cell.
   images_per_original: 2
   inner_folds: 3
   # Strengths, mild to strong; the middle one is the goal's "middle strength".
   # pad_*, translate, crop: px; zoom_*, brightness: factor; gamma: exponent; blur: sigma px;
-  # jpeg: quality; noise: sigma in grey levels.
+  # jpeg: quality; noise: sigma in grey levels. The light of a robot cell (issue 23), the
+  # geometry drawn per image from `seed`: shadow_*: darkening under a cast shadow (half-plane,
+  # band or ellipse; a step or a 6-12 px penumbra); gradient: the light's fall across the pad;
+  # specular: a highlight's peak on the steel (x 255 grey levels); colour_temp: red and blue
+  # gains 1 +- strength (warmer or cooler lamp).
   perturbations:
     pad_replicate: [10, 20, 40]
     pad_flat: [10, 20, 40]
@@ -112,9 +123,17 @@ robustness:
     blur: [1.0, 2.0, 3.0]
     jpeg: [90, 60, 30]
     noise: [4, 8, 16]
-  # issue 12's goals, checked in robustness.json (not paper numbers).
+    shadow_hard: [0.2, 0.4, 0.6]
+    shadow_soft: [0.2, 0.4, 0.6]
+    gradient: [0.2, 0.4, 0.6]
+    specular: [0.3, 0.6, 1.0]
+    colour_temp: [0.05, 0.1, 0.2]
+  # issues 12 and 23's goals, checked in robustness.json (not paper numbers): every padding
+  # cell, every middle strength (lighting too), the strongest of every lighting kind, clean.
   goal:
     padding_kinds: [pad_replicate, pad_flat]
     padding_min: 0.95
     middle_min: 0.93
-    clean_min: 0.97
+    clean_min: 0.98
+    lighting_kinds: [shadow_hard, shadow_soft, gradient, specular, colour_temp]
+    lighting_strongest_min: 0.85

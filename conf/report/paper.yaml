@@ -134,9 +134,11 @@ experiments:
       - {label: "clean accuracy (chosen method)", paper: null, key: chosen.clean.accuracy}
       - {label: "worst padding cell accuracy (chosen)", paper: null, key: chosen.goal.padding_worst.accuracy}
       - {label: "worst middle-strength cell accuracy (chosen)", paper: null, key: chosen.goal.middle_worst.accuracy}
-      - {label: "clean accuracy, ring method (before)", paper: null, key: methods.ring.clean.accuracy}
-      - {label: "worst padding cell accuracy, ring (before)", paper: null, key: methods.ring.goal.padding_worst.accuracy}
-      - {label: "worst middle-strength cell accuracy, ring (before)", paper: null, key: methods.ring.goal.middle_worst.accuracy}
+      - {label: "worst middle-strength lighting cell accuracy (chosen)", paper: null, key: chosen.goal.lighting_middle_worst.accuracy}
+      - {label: "worst strongest lighting cell accuracy (chosen)", paper: null, key: chosen.goal.lighting_strongest_worst.accuracy}
+      - {label: "clean accuracy, robust method (before issue 23)", paper: null, key: methods.robust.clean.accuracy}
+      - {label: "worst middle-strength lighting cell accuracy, robust (before)", paper: null, key: methods.robust.goal.lighting_middle_worst.accuracy}
+      - {label: "worst strongest lighting cell accuracy, robust (before)", paper: null, key: methods.robust.goal.lighting_strongest_worst.accuracy}
   - name: Data augmentation (our sets against the authors')
     metrics: ${paths.augment_reports}/segmentation.json
     config: augment

@@ -18,6 +18,8 @@ RING = BackgroundSettings(
     outlier_sigmas=3.0,
     iterations=2,
     denoise_px=5,
+    shading_window_px=41,
+    shading_scale=4,
     var_threshold=30,
     smooth_px=3,
 )

@@ -58,6 +58,8 @@ def test_perturbations_keep_the_image_type_and_refuse_bad_strengths():
     strengths = {
         "pad_replicate": 10, "pad_flat": 10, "translate": 5, "crop": 5, "zoom_out": 0.8,
         "zoom_in": 1.2, "brightness": 0.7, "gamma": 1.5, "blur": 2.0, "jpeg": 30, "noise": 8,
+        "shadow_hard": 0.4, "shadow_soft": 0.4, "gradient": 0.4, "specular": 0.6,
+        "colour_temp": 0.1,
     }  # fmt: skip
     assert set(strengths) == set(KINDS)
     shapes = {}

@@ -68,7 +68,7 @@ def test_stages_end_to_end(stage_config, tiny_store, tmp_path):
     recognize_robustness.run(cfg("recognize_robustness"))
     robustness = json.loads((reports / "robustness.json").read_text())
     assert robustness["images"] == 20 and robustness["groups"] == 20  # 1 per original
-    assert set(robustness["methods"]) == {"ring", "robust"}
+    assert set(robustness["methods"]) == {"robust", "shading"}
     assert len(robustness["chosen"]["per_fold"]) == 2
     grid = cfg("recognize_robustness").recognition.robustness.perturbations
     for table in (*robustness["methods"].values(), robustness["chosen"]):
@@ -77,9 +77,15 @@ def test_stages_end_to_end(stage_config, tiny_store, tmp_path):
         for by_strength in table["cells"].values():
             for cell in by_strength.values():
                 assert 0 <= cell["accuracy"] <= 1 and 0 <= cell["agreement"] <= 1
+                # Every image is right, wrong or not found.
+                right = round(cell["accuracy"] * robustness["images"])
+                assert right + cell["wrong"] + cell["not_found"] == robustness["images"]
     # Synthetic pads: the padding-aware model is untouched by a replicated border.
     robust = robustness["methods"]["robust"]
     assert robust["cells"]["pad_replicate"]["20"]["agreement"] == 1.0
+    # The lighting cells are in the grid, and the goal names the worst of them.
+    assert {"shadow_hard", "shadow_soft", "gradient", "specular", "colour_temp"} <= set(grid)
+    assert robust["goal"]["lighting_middle_worst"]["kind"] in grid
     assert (reports / "figures" / "robustness.png").stat().st_size > 10_000
     # The worker count never changes what the stage writes.
     written = (reports / "robustness.json").read_text()

@@ -24,6 +24,16 @@ Two methods (``recognition.background.method``):
     median keeps the instrument's edges where a Gaussian would spread them into the pad); the
     field is fitted to the whole picture with the instrument excluded iteratively
     (:func:`~rsn.recognition.pad_fit.robust_pad_frame`).
+``shading``
+    Shadow-invariant: the picture cut and denoised as ``robust``, then RELIT: divided by its
+    own light, a piecewise field that keeps shadow edges
+    (:func:`~rsn.recognition.pad_fit.relit`), times a fixed grey. A cast shadow, a gradient
+    or a warmer lamp multiplies pad and steel alike, so the relit picture is the scene under
+    uniform light; the model is that uniform pad (the frame is grey ``RELIT_LEVEL``), its
+    variance the relit pad's robust spread. The instrument's
+    reflectance ratio to the pad survives a shadow, its absolute contrast does not (the
+    ``robust`` model's failure). On the robot the light is estimated anew in every frame (the
+    arm's shadow moves); only the variance is the empty pad's.
 """
 
 from __future__ import annotations
@@ -33,11 +43,19 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from rsn.recognition.pad_fit import content_box, empty_pad_frame, robust_pad_frame
+from rsn.recognition.pad_fit import (
+    RELIT_LEVEL,
+    content_box,
+    empty_pad_frame,
+    relit,
+    robust_pad_frame,
+)
 from rsn.recognition.settings import BackgroundSettings
 
 # OpenCV clamps the mixture's variances to this range (its defaults); the initial variance too.
 _VAR_MIN, _VAR_MAX = 4.0, 75.0
+# Median absolute deviation to standard deviation, for Gaussian noise.
+_MAD_TO_SIGMA = 1.4826
 
 
 @dataclass(frozen=True)
@@ -56,6 +74,9 @@ class PadModel:
         ``(top, bottom, left, right)``: the part of the camera's image that is picture.
     denoise_px : int
         Side of the median filter an image passes before it meets the model (0: none).
+    shading : (int, int) or None
+        ``(window_px, scale)`` of :func:`~rsn.recognition.pad_fit.relit`: an image is
+        relit by its own light before it meets the model (``shading``); None: as it is.
     """
 
     frame: np.ndarray
@@ -63,6 +84,7 @@ class PadModel:
     subtractor: cv2.BackgroundSubtractorMOG2
     box: tuple[int, int, int, int]
     denoise_px: int
+    shading: tuple[int, int] | None = None
 
     def picture(self, image: np.ndarray) -> np.ndarray:
         """The part of `image` inside :attr:`box`."""
@@ -78,7 +100,7 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     image : (H, W, 3) uint8
         BGR pad image with an instrument (or the empty pad itself).
     settings : BackgroundSettings
-        ``method`` ``ring`` or ``robust`` (module docstring).
+        ``method`` ``ring``, ``robust`` or ``shading`` (module docstring).
 
     Returns
     -------
@@ -88,7 +110,8 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     -----
     MOG2's shadow detection is off: it takes a pixel of the pad's chromaticity that is darker
     than the pad for shadow, and that is exactly what the instruments' grey steel parts look like
-    (they would be cut out of the foreground); the pad's own shadows are faint.
+    (they would be cut out of the foreground). ``shading`` removes shadows before the model
+    instead, by the picture's own light, never by a colour rule.
     """
     return _fitted(image, settings)[0]
 
@@ -101,20 +124,50 @@ def fit_pad_foreground(
     The same model and mask as the two calls, with the picture median-filtered once, not twice
     (``robust``: a tenth of the chain's time on an image). `settings.smooth_px` is the mask's.
     """
+    return fit_pad_scene(image, settings)[:2]
+
+
+def fit_pad_scene(
+    image: np.ndarray, settings: BackgroundSettings
+) -> tuple[PadModel, np.ndarray, np.ndarray]:
+    """:func:`fit_pad_foreground`, and the picture the instrument is cut from.
+
+    Returns
+    -------
+    model : PadModel
+    mask : (h, w) uint8
+    scene : (h, w, 3) uint8
+        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``): the
+        instrument under uniform light, no shadow edge across its ROI.
+    """
     model, picture = _fitted(image, settings)
-    return model, _foreground(model, picture, settings.smooth_px)
+    mask = _foreground(model, picture, settings.smooth_px)
+    return model, mask, picture if model.shading is not None else model.picture(image)
 
 
 def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
     # The model and the picture it learnt from, as the model sees images (denoised).
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    shading = None
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
         picture = image
         frame, variance = empty_pad_frame(
             image, ring_px=settings.ring_px, inset_px=settings.inset_px
         )
+    elif settings.method == "shading":
+        box, size = content_box(image), settings.denoise_px
+        top, bottom, left, right = box
+        shading = (settings.shading_window_px, settings.shading_scale)
+        picture = _relit(_denoised(image[top:bottom, left:right], size), shading)
+        # The relit pad is grey RELIT_LEVEL by construction; its spread about it (robust: the
+        # instrument is a minority), on the fit's grid like `robust`.
+        frame = np.full_like(picture, int(RELIT_LEVEL))
+        step = settings.fit_step_px
+        grid = picture[step // 2 :: step, step // 2 :: step].reshape(-1, 3).astype(np.float32)
+        spread = _MAD_TO_SIGMA * np.median(np.abs(grid - RELIT_LEVEL), axis=0)
+        variance = float(np.mean(spread**2))
     else:
         box, size = content_box(image), settings.denoise_px
         top, bottom, left, right = box
@@ -135,7 +188,12 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
     subtractor.setVarInit(variance)
     subtractor.apply(frame, learningRate=1.0)
     model = PadModel(
-        frame=frame, variance=variance, subtractor=subtractor, box=box, denoise_px=size
+        frame=frame,
+        variance=variance,
+        subtractor=subtractor,
+        box=box,
+        denoise_px=size,
+        shading=shading,
     )
     return model, picture
 
@@ -158,10 +216,22 @@ def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np
     (h, w) uint8
         255 on the foreground, 0 elsewhere, over the picture.
     """
+    return foreground_scene(model, image, smooth_px=smooth_px)[0]
+
+
+def foreground_scene(
+    model: PadModel, image: np.ndarray, *, smooth_px: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`foreground_mask`, and the picture the instrument is cut from (as in
+    :func:`fit_pad_scene`): ``(mask (h, w) uint8, scene (h, w, 3) uint8)``."""
     picture = model.picture(image)
     if picture.shape != model.frame.shape:
         raise ValueError(f"image {image.shape} does not fit the pad model {model.frame.shape}")
-    return _foreground(model, _denoised(picture, model.denoise_px), smooth_px)
+    denoised = _denoised(picture, model.denoise_px)
+    if model.shading is None:
+        return _foreground(model, denoised, smooth_px), picture
+    denoised = _relit(denoised, model.shading)
+    return _foreground(model, denoised, smooth_px), denoised
 
 
 def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.ndarray:
@@ -171,6 +241,11 @@ def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.nda
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
     return mask
+
+
+def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
+    window_px, scale = shading
+    return relit(picture, window_px=window_px, scale=scale)
 
 
 def _denoised(image: np.ndarray, size: int) -> np.ndarray:

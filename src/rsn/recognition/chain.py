@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rsn.recognition.background import PadModel, fit_pad_foreground, foreground_mask
+from rsn.recognition.background import PadModel, fit_pad_scene, foreground_scene
 from rsn.recognition.features import centre_canvas, efd_descriptor, hog_descriptor, to_gray
 from rsn.recognition.roi import NoForegroundError, Roi, extract_roi
 from rsn.recognition.settings import ChainSettings, FeatureSettings
@@ -34,7 +34,8 @@ class Finding:
         The foreground mask ``M`` (255 = foreground).
     roi : Roi or None
         The instrument (``R`` is grey: the features see grey), None when nothing was found;
-        its contour is in the picture's coordinates.
+        its contour is in the picture's coordinates. Cut from the picture as it is, or
+        relit (the ``shading`` background: no shadow edge across ``R``).
     box : (int, int, int, int)
         ``(top, bottom, left, right)``: the picture in the image (all of it unless padded).
     """
@@ -78,11 +79,11 @@ def locate(image: np.ndarray, model: PadModel | None, settings: ChainSettings) -
     Finding
     """
     if model is None:
-        model, mask = fit_pad_foreground(image, settings.background)
+        model, mask, scene = fit_pad_scene(image, settings.background)
     else:
-        mask = foreground_mask(model, image, smooth_px=settings.background.smooth_px)
+        mask, scene = foreground_scene(model, image, smooth_px=settings.background.smooth_px)
     try:
-        roi = extract_roi(to_gray(model.picture(image)), mask, **settings.roi.options())
+        roi = extract_roi(to_gray(scene), mask, **settings.roi.options())
     except NoForegroundError:
         roi = None
     return Finding(frame=model.frame, mask=mask, roi=roi, box=model.box)

@@ -9,6 +9,11 @@ Two reconstructions of the pad's illumination as a quadratic field per channel:
 * :func:`robust_pad_frame` fits it to the whole image, refitting on the pixels close to the
   previous fit: the instrument is a minority of the image and drops out, wherever it lies.
 
+A smooth field cannot follow a cast shadow's edge. :func:`relit` divides the image by a
+piecewise one: a large median filter of the image, which keeps a straight step or ramp of the
+light where it is (the median of a step is the step) and drops the thin instrument (a
+minority of every window it lies in).
+
 :func:`content_box` finds the rows and columns of padding at an image's border (a replicated
 border line or a flat fill), which carry no picture.
 
@@ -18,12 +23,16 @@ about it (the pad's wrinkles and noise), the initial variance of the background 
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 
 # Ring pixels farther than this many robust standard deviations from the first fit are outliers.
 _OUTLIER_SIGMAS = 3.0
 # Median absolute deviation to standard deviation, for Gaussian noise.
 _MAD_TO_SIGMA = 1.4826
+# The relit pad's grey (:func:`relit`): near the real pad's (210-225 in the data set), and
+# below 255 so that steel up to 1.27 times as bright as the pad is not clipped.
+RELIT_LEVEL = 200.0
 
 
 def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[np.ndarray, float]:
@@ -117,6 +126,60 @@ def robust_pad_frame(
         spread = _MAD_TO_SIGMA * np.median(distance[inliers]) + 1e-6
         inliers = distance <= outlier_sigmas * spread
     return _field(coefficients, width, height), _robust_variance(residual[inliers])
+
+
+def relit(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
+    """`image` under uniform light: divided by the pad's light, shadow edges kept.
+
+    The light is a `window_px` median of the image (the pad's colour at every pixel, the
+    instrument dropped); the relit image is ``RELIT_LEVEL * image / light`` per channel: the
+    pad is grey ``RELIT_LEVEL`` whatever its light and colour, the steel its reflectance ratio
+    to the pad times that, so a shadow, an exposure or a colour shift of the lamp leaves it
+    unchanged.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR pad image with an instrument.
+    window_px : int, keyword-only
+        Side of the median's window in the image's pixels. Wider than twice the instrument's
+        widest part (the median must see more pad than steel), narrower than the shadows.
+    scale : int, keyword-only
+        The median runs on the image shrunk by this factor (area-averaged) and the light is
+        enlarged back, edge-aware (below): the cost falls by `scale` squared.
+
+    Returns
+    -------
+    (H, W, 3) uint8
+        The relit image (saturated at 255).
+    """
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    if scale < 1 or window_px < 3 * scale:
+        raise ValueError(
+            f"window_px={window_px}, scale={scale}: need scale >= 1 and window_px >= 3 * scale"
+        )
+    height, width = image.shape[:2]
+    small = cv2.resize(
+        image, (max(width // scale, 1), max(height // scale, 1)), interpolation=cv2.INTER_AREA
+    )
+    # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
+    light = cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
+    # Enlarged bilinearly, a step of the light becomes a ramp `scale` px wide, and the relit
+    # pad a bright and a dark line along every shadow edge. Edge-aware enlargement: each pixel
+    # takes, of the bilinear light and those of the light's 3x3 minimum and maximum (the
+    # shadow's and the lit side's, pushed one shrunk pixel across the edge), the one nearest
+    # its own colour. Away from edges the three differ by the pad's texture only.
+    kernel = np.ones((3, 3), np.uint8)
+    candidates = [
+        cv2.resize(field, (width, height), interpolation=cv2.INTER_LINEAR)
+        for field in (light, cv2.erode(light, kernel), cv2.dilate(light, kernel))
+    ]
+    picture = image.astype(np.int16)
+    misfit = np.stack([np.abs(picture - c).sum(axis=2) for c in candidates])
+    best = np.argmin(misfit, axis=0)[..., None]
+    light = np.where(best == 1, candidates[1], np.where(best == 2, candidates[2], candidates[0]))
+    return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
 
 
 def _robust_variance(residual: np.ndarray) -> float:

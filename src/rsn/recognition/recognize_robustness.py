@@ -1,6 +1,6 @@
-"""Stage ``recognize_robustness``: the chosen model and the chain under framing, exposure and
-focus perturbations, every background candidate and the nested choice between them
-(:mod:`rsn.recognition.robustness`)."""
+"""Stage ``recognize_robustness``: the chosen model and the chain under framing, exposure,
+focus and lighting perturbations, every background candidate and the nested choice between
+them (:mod:`rsn.recognition.robustness`)."""
 
 from __future__ import annotations
 
@@ -138,11 +138,13 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     )
     for method, entry in {**methods, "chosen": chosen}.items():
         log.info(
-            "%-7s clean %.3f, worst padding %s, worst middle %s",
+            "%-7s clean %.3f, worst padding %s, worst middle %s, worst lighting %s / %s",
             method,
             entry["clean"]["accuracy"],
             entry["goal"]["padding_worst"],
             entry["goal"]["middle_worst"],
+            entry["goal"]["lighting_middle_worst"],
+            entry["goal"]["lighting_strongest_worst"],
         )
     numeric = {
         "clean": chosen["clean"]["accuracy"],

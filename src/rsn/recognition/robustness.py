@@ -1,4 +1,5 @@
-"""Robustness of the trained model and the chain to the camera's framing, exposure and focus.
+"""Robustness of the trained model and the chain to the camera's framing, exposure, focus and
+the light of a robot cell (shadows, gradients, highlights, colour).
 
 Protocol (stage ``recognize_robustness``):
 
@@ -8,7 +9,8 @@ Protocol (stage ``recognize_robustness``):
 * the model: the chosen feature and classifier, fitted on the clean images of the training
   folds of the same grouped folds as ``recognize_evaluate``, and scored on the test fold's
   perturbed images: accuracy (not found = wrong), agreement with the same model's prediction
-  on the clean image, and the count of images where no instrument was found;
+  on the clean image, and the counts of images where no instrument was found and where one
+  was found but misclassified;
 * every background method of ``candidates`` is scored so (the table before and after), and
   one is CHOSEN per outer fold on its training folds only: an inner grouped CV of the training
   folds scores each candidate over the whole grid (mean accuracy of the inner validation
@@ -234,8 +236,9 @@ def cell_table(
     resamples: int,
     seed: int,
 ) -> dict[str, Any]:
-    """Accuracy (with a group-bootstrap interval), agreement with the clean prediction and the
-    not-found count of each cell; `labels`, `groups` of the robustness images."""
+    """Accuracy (with a group-bootstrap interval), agreement with the clean prediction, and the
+    counts of images not found and found but wrong, of each cell; `labels`, `groups` of the
+    robustness images."""
     weights = group_weights(groups, resamples=resamples, seed=seed)
     clean = predicted[CLEAN]
 
@@ -246,6 +249,8 @@ def cell_table(
             "ci": interval(resampled_accuracy(correct, groups, weights)),
             "agreement": float(np.mean(values == clean)),
             "not_found": int(np.count_nonzero(values == NOT_FOUND)),
+            # Found but misclassified (a shadow's strip taken for an instrument, say).
+            "wrong": int(np.count_nonzero(~correct & (values != NOT_FOUND))),
         }
 
     return {
@@ -264,31 +269,45 @@ def goal_check(
     padding_min: float,
     middle_min: float,
     clean_min: float,
+    lighting_kinds: Sequence[str],
+    lighting_strongest_min: float,
 ) -> dict[str, Any]:
     """Whether `table` (:func:`cell_table`) meets the goals: every padding cell at least
-    `padding_min`, every other kind's middle strength at least `middle_min`, clean at least
-    `clean_min`; with the worst cell of each."""
+    `padding_min`, every other kind's middle strength at least `middle_min`, the strongest
+    cell of every lighting kind at least `lighting_strongest_min`, clean at least
+    `clean_min`; with the worst cell of each, and the worst middle lighting cell apart."""
     cells = table["cells"]
     padding = [(k, s, v["accuracy"]) for k in padding_kinds for s, v in cells[k].items()]
-    middle = []
+    middle, lighting_middle, lighting_strongest = [], [], []
     for kind, by_strength in cells.items():
         if kind in padding_kinds:
             continue
         levels = list(by_strength)
         level = levels[len(levels) // 2]
         middle.append((kind, level, by_strength[level]["accuracy"]))
-    worst_padding = min(padding, key=lambda t: t[2]) if padding else None
-    worst_middle = min(middle, key=lambda t: t[2]) if middle else None
+        if kind in lighting_kinds:
+            lighting_middle.append(middle[-1])
+            lighting_strongest.append((kind, levels[-1], by_strength[levels[-1]]["accuracy"]))
+    worst_padding = _lowest(padding)
+    worst_middle = _lowest(middle)
+    worst_strongest = _lowest(lighting_strongest)
     clean = table["clean"]["accuracy"]
     return {
         "padding_worst": _worst(worst_padding),
         "middle_worst": _worst(worst_middle),
+        "lighting_middle_worst": _worst(_lowest(lighting_middle)),
+        "lighting_strongest_worst": _worst(worst_strongest),
         "met": bool(
             clean >= clean_min
             and (worst_padding is None or worst_padding[2] >= padding_min)
             and (worst_middle is None or worst_middle[2] >= middle_min)
+            and (worst_strongest is None or worst_strongest[2] >= lighting_strongest_min)
         ),
     }
+
+
+def _lowest(cells: list[tuple[str, str, float]]) -> tuple[str, str, float] | None:
+    return min(cells, key=lambda t: t[2]) if cells else None
 
 
 def _worst(cell: tuple[str, str, float] | None) -> dict[str, Any] | None:

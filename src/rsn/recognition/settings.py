@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
-BACKGROUND_METHODS = ("ring", "robust")
+BACKGROUND_METHODS = ("ring", "robust", "shading")
 
 
 def _pick(cls: type, section: Mapping[str, Any], **casts: Any) -> dict[str, Any]:
@@ -27,7 +27,7 @@ class BackgroundSettings:
 
     Attributes
     ----------
-    method : {"ring", "robust"}
+    method : {"ring", "robust", "shading"}
         How the empty pad is reconstructed (:mod:`rsn.recognition.background`).
     ring_px, inset_px : int
         The ``ring`` method's border ring: width, and distance from the image border.
@@ -39,7 +39,11 @@ class BackgroundSettings:
     iterations : int
         The ``robust`` method's refits, each on the previous fit's inliers.
     denoise_px : int
-        The ``robust`` method passes the picture through a median filter of this side first.
+        The ``robust`` and ``shading`` methods pass the picture through a median filter of
+        this side first.
+    shading_window_px, shading_scale : int
+        The ``shading`` method's light: a median of this side (px), computed on the picture
+        shrunk by `shading_scale` (:func:`rsn.recognition.pad_fit.relit`).
     var_threshold : float
         MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
     smooth_px : int
@@ -53,6 +57,8 @@ class BackgroundSettings:
     outlier_sigmas: float
     iterations: int
     denoise_px: int
+    shading_window_px: int
+    shading_scale: int
     var_threshold: float
     smooth_px: int
 
@@ -69,6 +75,8 @@ class BackgroundSettings:
             outlier_sigmas=float,
             iterations=int,
             denoise_px=int,
+            shading_window_px=int,
+            shading_scale=int,
             var_threshold=float,
             smooth_px=int,
         )

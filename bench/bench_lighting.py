@@ -1,0 +1,183 @@
+"""The foreground under the light of a robot cell: ``robust`` (today's) against ``shading``.
+
+On the published recognition set, read from the dataset's zip (``$RSN_DATASET_MIRROR``, no
+pipeline stage needed), its groups the published originals (``Y // 32`` of ``X_Y.jpg``; the
+eleven duplicate pairs the stage merges are not merged here). For each background method
+(:mod:`rsn.recognition.background`) and every lighting cell of
+``recognition.robustness.perturbations`` (:data:`rsn.recognition.perturb.LIGHTING`):
+
+* mask IoU: the foreground mask of the lit test image against the same method's mask of the
+  clean image (mean and 10th percentile), and the new clean mask against the old one;
+* accuracy: ROI-HOG + RBF SVM in grouped ``recognition.folds``-fold CV, one model per fold
+  fitted on the clean images of the training folds (TRAIN_VARIANTS variants of each original,
+  fewer than the stage's 32 to keep the bench short), scored on TEST_VARIANTS lit variants of
+  each test original (not found = wrong, counted apart), with a 95 % group-bootstrap interval;
+* cost: background model + ``locate`` + ROI-HOG per clean image, one core, the ratio of
+  ``shading`` to ``robust`` in this run (on this data set both are fitted per image).
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+from omegaconf import OmegaConf
+from threadpoolctl import threadpool_limits
+
+from rsn.dataset.archive import MIRROR_ENV
+from rsn.recognition.bootstrap import group_weights, interval, resampled_accuracy
+from rsn.recognition.chain import describe, locate
+from rsn.recognition.evaluation import NOT_FOUND, fit_predict, grouped_folds
+from rsn.recognition.perturb import LIGHTING, Perturbation
+from rsn.recognition.robustness import with_method
+from rsn.recognition.settings import ChainSettings
+from rsn.seeding import int_seed
+
+ROOT = Path(__file__).resolve().parents[1]
+METHODS = ("robust", "shading")
+# Variants of each published original (of 32): every 4th trains, two others are lit for tests.
+TRAIN_VARIANTS = tuple(range(0, 32, 4))
+TEST_VARIANTS = (5, 18)
+REPEATS, COST_IMAGES = 3, 100
+
+
+def _published(zip_path: Path) -> dict[tuple[int, int], np.ndarray]:
+    images = {}
+    with zipfile.ZipFile(zip_path) as archive:
+        for name in archive.namelist():
+            parts = name.split("/")
+            if len(parts) < 2 or parts[-2] != "images" or not parts[-1].endswith(".jpg"):
+                continue
+            if "instrument_recognition_dataset" not in parts:
+                continue
+            cls, y = (int(v) for v in parts[-1][:-4].split("_"))
+            if y % 32 in TRAIN_VARIANTS + TEST_VARIANTS:
+                data = np.frombuffer(archive.read(name), np.uint8)
+                images[(cls, y)] = cv2.imdecode(data, cv2.IMREAD_COLOR)
+    return images
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    union = np.count_nonzero((a > 0) | (b > 0))
+    return np.count_nonzero((a > 0) & (b > 0)) / union if union else 1.0
+
+
+def main() -> None:
+    cv2.setNumThreads(1)
+    threadpool_limits(1)
+    cfg = OmegaConf.load(ROOT / "params.yaml")
+    os.chdir(ROOT)
+    zip_path = Path(os.environ.get(MIRROR_ENV, ""))
+    if not zip_path.is_file():
+        sys.exit(f"set {MIRROR_ENV} to the dataset's zip (Surgical-Instrument-Dataset-master.zip)")
+    base = ChainSettings.from_config(cfg.recognition)
+    seed = int(cfg.seed)
+    cells = [
+        (kind, float(level))
+        for kind, levels in cfg.recognition.robustness.perturbations.items()
+        if kind in LIGHTING
+        for level in levels
+    ]
+    images = _published(zip_path)
+    keys = sorted(images)
+    labels = np.array([cls for cls, _ in keys])
+    groups = np.array([cls * 100 + y // 32 for cls, y in keys])
+    is_test = np.array([y % 32 in TEST_VARIANTS for _, y in keys])
+    test_rows = np.flatnonzero(is_test)
+    splits = grouped_folds(labels, groups, folds=int(cfg.recognition.folds), seed=seed)
+    weights = group_weights(
+        groups[test_rows], resamples=int(cfg.recognition.bootstrap.resamples), seed=seed
+    )
+    print(
+        f"{len(keys)} published images ({len(TRAIN_VARIANTS)} training + {len(TEST_VARIANTS)} "
+        f"test variants of {len(np.unique(groups))} originals), {cfg.recognition.folds}-fold "
+        f"grouped CV, ROI-HOG + RBF SVM, one core"
+    )
+
+    results, clean_masks = {}, {}
+    for method in METHODS:
+        settings = with_method(base, method)
+
+        def roi_hog(image, s=settings):
+            return describe(image, s, features=("roi_hog",)).features["roi_hog"]
+
+        start = time.perf_counter()
+        clean = np.stack([roi_hog(images[key]) for key in keys])
+        masks = {row: locate(images[keys[row]], None, settings).mask for row in test_rows}
+        clean_masks[method] = masks
+        table = {}
+        for kind, level in cells:
+            lit = Perturbation(kind, level, seed)
+            features, ious = clean.copy(), []
+            for row in test_rows:
+                image = lit(images[keys[row]], int(row))
+                description = describe(image, settings, features=("roi_hog",))
+                features[row] = description.features["roi_hog"]
+                ious.append(_iou(locate(image, None, settings).mask, masks[row]))
+            table[(kind, level)] = (features, np.array(ious))
+        table[("clean", 0.0)] = (clean, np.ones(len(test_rows)))
+        results[method] = table
+        print(f"  {method}: features and masks in {time.perf_counter() - start:.0f} s")
+
+    def scored(features: np.ndarray) -> np.ndarray:
+        predicted = np.full(len(keys), NOT_FOUND)
+        for fold, (train, test) in enumerate(splits):
+            fit_rows = train[~is_test[train]]
+            state = int_seed(seed, "recognition-classifier", "rbf_svm", fold)
+            test = test[is_test[test]]
+            predicted[test] = fit_predict(
+                "rbf_svm", features, labels, fit_rows, test, random_state=state
+            )
+        return predicted[test_rows]
+
+    print(
+        "\n| cell | mask IoU robust (mean / p10) | mask IoU shading | accuracy robust [95 %] "
+        "(not found) | accuracy shading [95 %] (not found) |"
+    )
+    print("| --- | --- | --- | --- | --- |")
+    for cell in [("clean", 0.0), *cells]:
+        row = [f"{cell[0]} {cell[1]:g}" if cell[0] != "clean" else "clean"]
+        accuracies = []
+        for method in METHODS:
+            features, ious = results[method][cell]
+            row.append(f"{ious.mean():.3f} / {np.quantile(ious, 0.1):.3f}")
+            predicted = scored(features)
+            correct = predicted == labels[test_rows]
+            ci = interval(resampled_accuracy(correct, groups[test_rows], weights))
+            accuracies.append(
+                f"{correct.mean():.3f} [{ci['low']:.3f}, {ci['high']:.3f}] "
+                f"({np.count_nonzero(predicted == NOT_FOUND)})"
+            )
+        print("| " + " | ".join(row + accuracies) + " |")
+    agreement = [_iou(clean_masks["shading"][r], clean_masks["robust"][r]) for r in test_rows]
+    print(
+        f"\nclean masks, shading against robust: IoU mean {np.mean(agreement):.3f}, "
+        f"p10 {np.quantile(agreement, 0.1):.3f}"
+    )
+
+    cost_images = [images[keys[r]] for r in test_rows[:COST_IMAGES]]
+    cost = {}
+    for method in METHODS:
+        settings = with_method(base, method)
+        passes = []
+        for _ in range(REPEATS):
+            start = time.perf_counter()
+            for image in cost_images:
+                describe(image, settings, features=("roi_hog",))
+            passes.append((time.perf_counter() - start) / len(cost_images))
+        cost[method] = 1e3 * statistics.median(passes)
+    print(
+        f"cost per image (model + locate + ROI-HOG, {len(cost_images)} clean images, one core): "
+        f"robust {cost['robust']:.2f} ms, shading {cost['shading']:.2f} ms, "
+        f"ratio {cost['shading'] / cost['robust']:.2f}"
+    )
+
+
+if __name__ == "__main__":
+    main()

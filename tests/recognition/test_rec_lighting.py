@@ -1,0 +1,191 @@
+"""The light of a robot cell: the lighting perturbations, and the shadow-invariant foreground."""
+
+import dataclasses
+
+import cv2
+import numpy as np
+import pytest
+from conftest import PAD_BGR, instrument_mask, pad_image
+
+from rsn.recognition.background import (
+    fit_pad,
+    fit_pad_foreground,
+    fit_pad_scene,
+    foreground_mask,
+)
+from rsn.recognition.pad_fit import RELIT_LEVEL, relit
+from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
+from rsn.recognition.settings import BackgroundSettings
+
+ROBUST = BackgroundSettings(
+    method="robust",
+    ring_px=6,
+    inset_px=4,
+    fit_step_px=4,
+    outlier_sigmas=3.0,
+    iterations=2,
+    denoise_px=5,
+    shading_window_px=41,
+    shading_scale=4,
+    var_threshold=45,
+    # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
+    smooth_px=3,
+)
+SHADING = dataclasses.replace(ROBUST, method="shading")
+
+
+def _iou(mask, truth):
+    mask, truth = mask > 0, truth > 0
+    return (mask & truth).sum() / (mask | truth).sum()
+
+
+def _shadowed(image, *, darkening, rows=None, columns=None):
+    # A hard cast shadow over the given rows/columns: the light times (1 - darkening).
+    out = image.astype(np.float64)
+    everything = slice(None)
+    out[rows or everything, columns or everything] *= 1 - darkening
+    return np.clip(np.rint(out), 0, 255).astype(np.uint8)
+
+
+def _flat(height=120, width=160, colour=PAD_BGR):
+    return np.full((height, width, 3), colour, np.uint8)
+
+
+# --- perturbations -----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("kind", ["shadow_hard", "shadow_soft", "gradient"])
+def test_a_shadow_or_gradient_only_darkens_and_by_at_most_the_strength(kind):
+    image = _flat()
+    out = perturb(image, kind, 0.4, seed=3)
+    ratio = out.astype(float) / image
+    assert ratio.max() <= 1.0 + 1e-9
+    # Somewhere the full darkening is reached (to the rounding of uint8), never beyond it.
+    assert ratio.min() == pytest.approx(0.6, abs=0.01)
+    assert np.array_equal(out, perturb(image, kind, 0.4, seed=3))  # seeded
+    assert not np.array_equal(out, perturb(image, kind, 0.4, seed=4))  # geometry per seed
+
+
+def test_a_hard_shadow_has_a_step_edge_and_a_soft_one_a_penumbra():
+    image = _flat()
+    for seed in range(6):
+        hard = perturb(image, "shadow_hard", 0.5, seed=seed)[..., 0].astype(float) / PAD_BGR[0]
+        soft = perturb(image, "shadow_soft", 0.5, seed=seed)[..., 0].astype(float) / PAD_BGR[0]
+        between = lambda r: np.mean((r > 0.52) & (r < 0.98))  # noqa: E731
+        # A step leaves only the anti-aliased pixels in between; a 6-12 px penumbra many.
+        assert between(hard) < 0.03
+        assert between(soft) > 2 * between(hard)
+
+
+def test_colour_temperature_is_a_gain_on_red_and_blue():
+    image = _flat()
+    out = perturb(image, "colour_temp", 0.1, seed=0).astype(float)
+    gains = out[0, 0] / np.asarray(PAD_BGR, float)
+    assert gains[1] == pytest.approx(1.0)
+    assert sorted([gains[0], gains[2]]) == pytest.approx([0.9, 1.1], abs=0.01)
+
+
+def test_a_specular_highlight_lies_on_the_steel():
+    image = pad_image(200, 260, 0, angle_deg=20, seed=1)
+    truth = instrument_mask(200, 260, 0, angle_deg=20) > 0
+    for seed in range(5):
+        out = perturb(image, "specular", 1.0, seed=seed)
+        added = out.astype(int).sum(axis=2) - image.astype(int).sum(axis=2)
+        peak = np.unravel_index(np.argmax(added), added.shape)
+        assert truth[peak]
+        assert out[peak].min() == 255  # saturated
+
+
+def test_lighting_strengths_out_of_range_are_refused():
+    with pytest.raises(ValueError, match="below 1"):
+        perturb(_flat(), "shadow_hard", 1.0, seed=0)
+    with pytest.raises(ValueError, match="positive"):
+        perturb(_flat(), "gradient", 0.0, seed=0)
+    assert set(LIGHTING) == {"shadow_hard", "shadow_soft", "gradient", "specular", "colour_temp"}
+    # The grid's callable: every row its own geometry, a rerun the same.
+    cell = Perturbation("shadow_hard", 0.4, seed=7)
+    assert np.array_equal(cell(_flat(), 3), cell(_flat(), 3))
+    assert not np.array_equal(cell(_flat(), 3), cell(_flat(), 4))
+
+
+# --- the relit picture and the shading foreground ----------------------------------------------
+
+
+def test_relit_removes_a_hard_shadow_and_a_colour_cast_from_a_flat_pad():
+    image = _shadowed(_flat(), darkening=0.5, columns=slice(70, None))
+    image = np.clip(image * np.array([0.9, 1.0, 1.1]), 0, 255).astype(np.uint8)
+    out = relit(image, window_px=41, scale=4).astype(int)
+    # Away from the edge (the bilinear enlargement blurs it over ~scale px) the pad is grey
+    # RELIT_LEVEL whatever its light and colour; at the edge a band of a few px.
+    away = np.ones(image.shape[1], bool)
+    away[70 - 6 : 70 + 6] = False
+    assert np.abs(out[:, away] - RELIT_LEVEL).max() <= 2
+    assert np.abs(out[:, ~away] - RELIT_LEVEL).max() <= 0.5 * RELIT_LEVEL
+
+
+def test_relit_keeps_the_instrument_ratio_to_the_pad():
+    image = pad_image(200, 260, 2, angle_deg=30, seed=2)
+    truth = instrument_mask(200, 260, 2, angle_deg=30) > 0
+    out = relit(image, window_px=41, scale=4).astype(float)
+    expected = RELIT_LEVEL * image[truth].astype(float) / np.asarray(PAD_BGR, float)
+    # The steel's mean colour relit: its ratio to the pad times the relit grey.
+    assert out[truth].mean(axis=0) == pytest.approx(expected.mean(axis=0), rel=0.05)
+
+
+def test_relit_refuses_a_window_smaller_than_three_shrunk_pixels():
+    with pytest.raises(ValueError, match="window_px >= 3"):
+        relit(_flat(), window_px=8, scale=4)
+
+
+@pytest.mark.parametrize(("kind", "angle_deg"), [(2, 20.0), (1, -15.0), (0, 40.0)])
+def test_the_shading_mask_survives_a_cast_shadow_across_the_instrument(kind, angle_deg):
+    # A synthetic instrument on the pad, a hard shadow halving the light over the right 45 %
+    # of the picture (across the instrument): the shading mask is the known instrument; the
+    # quadratic field's outlines the shadow (today's failure, issue 23).
+    height, width = 236, 300
+    image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
+    truth = instrument_mask(height, width, kind, angle_deg=angle_deg)
+    shadowed = _shadowed(image, darkening=0.5, columns=slice(165, None))
+    _, new = fit_pad_foreground(shadowed, SHADING)
+    _, old = fit_pad_foreground(shadowed, ROBUST)
+    assert _iou(new, truth) >= 0.85
+    assert _iou(old, truth) < 0.2
+    _, clean = fit_pad_foreground(image, SHADING)
+    assert _iou(clean, truth) >= 0.9
+
+
+def test_the_instrument_is_cut_from_the_relit_picture():
+    # R of a shadowed instrument carries no shadow edge: the scene is the relit picture, grey
+    # RELIT_LEVEL on the pad on both sides of the edge.
+    image = _shadowed(
+        pad_image(236, 300, 0, angle_deg=10, seed=3), darkening=0.5, rows=slice(118, None)
+    )
+    model, mask, scene = fit_pad_scene(image, SHADING)
+    pad_pixels = cv2.dilate(mask, np.ones((9, 9), np.uint8)) == 0
+    assert np.median(scene[:100][pad_pixels[:100]]) == pytest.approx(RELIT_LEVEL, abs=2)
+    assert np.median(scene[140:][pad_pixels[140:]]) == pytest.approx(RELIT_LEVEL, abs=2)
+    assert np.array_equal(fit_pad_scene(image, ROBUST)[2], image)  # robust: as it is
+
+
+def test_the_shading_model_relights_every_frame_it_is_given():
+    # A model fitted on the clean pad image, then a frame with the arm's shadow: the frame is
+    # relit by its own light, so the same model still finds the instrument alone.
+    image = pad_image(236, 300, 1, angle_deg=-15, seed=6)
+    truth = instrument_mask(236, 300, 1, angle_deg=-15)
+    model = fit_pad(image, SHADING)
+    assert model.shading == (41, 4)
+    # (An edge along the shaft within half a window of it, rows 100 on, still leaves a sliver
+    # of relit pad along the edge: IoU ~0.65, the known failure the README reports.)
+    shadowed = _shadowed(image, darkening=0.5, rows=slice(None, 140))
+    mask = foreground_mask(model, shadowed, smooth_px=SHADING.smooth_px)
+    assert _iou(mask, truth) >= 0.9
+    assert np.array_equal(mask, fit_pad_foreground(shadowed, SHADING)[1])
+    assert fit_pad(image, ROBUST).shading is None
+
+
+def test_the_shading_mask_is_unmoved_by_a_warmer_lamp():
+    image = pad_image(236, 300, 3, angle_deg=40, seed=7)
+    _, clean = fit_pad_foreground(image, SHADING)
+    warm = cv2.convertScaleAbs(image * np.array([0.85, 1.0, 1.15]))
+    _, lit = fit_pad_foreground(warm, SHADING)
+    assert _iou(lit, clean) >= 0.9

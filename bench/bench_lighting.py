@@ -13,7 +13,8 @@ eleven duplicate pairs the stage merges are not merged here). For each backgroun
   fewer than the stage's 32 to keep the bench short), scored on TEST_VARIANTS lit variants of
   each test original (not found = wrong, counted apart), with a 95 % group-bootstrap interval;
 * cost: background model + ``locate`` + ROI-HOG per clean image, one core, the ratio of
-  ``shading`` to ``robust`` in this run (on this data set both are fitted per image).
+  ``shading`` to ``robust`` in this run (on this data set both are fitted per image);
+  ``--cost`` measures it alone.
 """
 
 from __future__ import annotations
@@ -86,6 +87,10 @@ def main() -> None:
     ]
     images = _published(zip_path)
     keys = sorted(images)
+    if "--cost" in sys.argv[1:]:
+        # The cost alone (the masks and accuracies do not depend on how fast they are made).
+        _cost(base, [images[key] for key in keys if key[1] % 32 in TEST_VARIANTS])
+        return
     labels = np.array([cls for cls, _ in keys])
     groups = np.array([cls * 100 + y // 32 for cls, y in keys])
     is_test = np.array([y % 32 in TEST_VARIANTS for _, y in keys])
@@ -161,7 +166,11 @@ def main() -> None:
         f"p10 {np.quantile(agreement, 0.1):.3f}"
     )
 
-    cost_images = [images[keys[r]] for r in test_rows[:COST_IMAGES]]
+    _cost(base, [images[keys[r]] for r in test_rows])
+
+
+def _cost(base: ChainSettings, images: list[np.ndarray]) -> None:
+    cost_images = images[:COST_IMAGES]
     cost = {}
     for method in METHODS:
         settings = with_method(base, method)

@@ -175,10 +175,17 @@ def relit(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
         cv2.resize(field, (width, height), interpolation=cv2.INTER_LINEAR)
         for field in (light, cv2.erode(light, kernel), cv2.dilate(light, kernel))
     ]
-    picture = image.astype(np.int16)
-    misfit = np.stack([np.abs(picture - c).sum(axis=2) for c in candidates])
-    best = np.argmin(misfit, axis=0)[..., None]
-    light = np.where(best == 1, candidates[1], np.where(best == 2, candidates[2], candidates[0]))
+    # The misfit is the L1 colour distance (summed in uint16: a uint8 sum would saturate);
+    # OpenCV's absdiff, channel sum and masked copies cost a quarter of the same in NumPy.
+    summed = np.ones((1, 3), np.float32)
+    colours = image.astype(np.uint16)
+    bilinear, darker, lighter = (
+        cv2.transform(cv2.absdiff(colours, c.astype(np.uint16)), summed) for c in candidates
+    )
+    light = candidates[0].copy()
+    cv2.copyTo(candidates[1], cv2.compare(darker, bilinear, cv2.CMP_LT), light)
+    nearest = cv2.min(bilinear, darker)
+    cv2.copyTo(candidates[2], cv2.compare(lighter, nearest, cv2.CMP_LT), light)
     return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
 
 

@@ -362,6 +362,8 @@ recognition:
     denoise_px: 5
     shading_window_px: 41
     shading_scale: 4
+    shading_tolerance: 0.05
+    shading_min_fraction: 0.2
     var_threshold: 45
     smooth_px: 7
   roi:

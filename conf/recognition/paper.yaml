@@ -14,10 +14,17 @@ folds: 5
 #           `denoise_px` median filter, the same field fitted to all of it, refitted `iterations` times on
 #           the pixels within `outlier_sigmas` robust sigmas (the instrument drops out), on
 #           every `fit_step_px`-th pixel.
+#   shading robust, unless the smooth field misses a shadow's worth of the pad's light (a
+#           `shading_window_px` median at 1/`shading_scale` size, which keeps shadow edges):
+#           then the picture is RELIT, divided per channel by that light (enlarged
+#           edge-aware) times a fixed grey, so a cast shadow leaves a uniform pad (issue 23);
+#           MOG2 learns that pad, and R is cut from the relit picture.
 # `robust` is the method that recognize_robustness's nested selection (inner grouped CV of each
 # outer fold's training folds, mean accuracy over its perturbation grid) chose in all 5 outer
-# folds: the procedure "choose on training folds", applied to all the data. `ring` is the
-# earlier reconstruction, kept for the before/after table.
+# folds (issue 12's grid, candidates ring and robust): the procedure "choose on training
+# folds", applied to all the data. `ring` is the earlier reconstruction (its table is in the
+# README); `shading` is issue 23's candidate, not the default until a full run's nested choice
+# and recognize_evaluate say so.
 background:
   method: robust
   ring_px: 6
@@ -33,6 +40,13 @@ background:
   # instrument part (~15 px, the box joints) and below the shadows (>= 0.2 of the pad's side).
   shading_window_px: 41
   shading_scale: 4
+  # shading relights a picture only when the light departs from the smooth field by more than
+  # `shading_tolerance` over more than `shading_min_fraction` of it (else it is `robust`). On
+  # 100 published images (one per original) the clean ones miss at most 0.11 of the pad at
+  # 0.05, the mildest shadows (darkening 0.2) at least 0.23 (5th percentile): 0.2 between
+  # them, read off that statistic, never off an accuracy.
+  shading_tolerance: 0.05
+  shading_min_fraction: 0.2
   # MOG2 varThreshold (squared Mahalanobis distance). OpenCV's default 16 keeps the pad's
   # wrinkles in darkened (PCA-lit) images; 45 was chosen by eye on a dozen hard images (dark,
   # overexposed, steel rings), never on accuracy.

@@ -20,6 +20,8 @@ RING = BackgroundSettings(
     denoise_px=5,
     shading_window_px=41,
     shading_scale=4,
+    shading_tolerance=0.05,
+    shading_min_fraction=0.2,
     var_threshold=30,
     smooth_px=3,
 )

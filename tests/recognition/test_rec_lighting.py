@@ -13,7 +13,7 @@ from rsn.recognition.background import (
     fit_pad_scene,
     foreground_mask,
 )
-from rsn.recognition.pad_fit import RELIT_LEVEL, relit
+from rsn.recognition.pad_fit import RELIT_LEVEL, pad_light, relit, robust_pad_frame, unexplained
 from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
 from rsn.recognition.settings import BackgroundSettings
 
@@ -27,6 +27,8 @@ ROBUST = BackgroundSettings(
     denoise_px=5,
     shading_window_px=41,
     shading_scale=4,
+    shading_tolerance=0.05,
+    shading_min_fraction=0.2,
     var_threshold=45,
     # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
     smooth_px=3,
@@ -114,7 +116,7 @@ def test_lighting_strengths_out_of_range_are_refused():
 def test_relit_removes_a_hard_shadow_and_a_colour_cast_from_a_flat_pad():
     image = _shadowed(_flat(), darkening=0.5, columns=slice(70, None))
     image = np.clip(image * np.array([0.9, 1.0, 1.1]), 0, 255).astype(np.uint8)
-    out = relit(image, window_px=41, scale=4).astype(int)
+    out = relit(image, pad_light(image, window_px=41, scale=4)).astype(int)
     # Away from the edge (the bilinear enlargement blurs it over ~scale px) the pad is grey
     # RELIT_LEVEL whatever its light and colour; at the edge a band of a few px.
     away = np.ones(image.shape[1], bool)
@@ -126,7 +128,7 @@ def test_relit_removes_a_hard_shadow_and_a_colour_cast_from_a_flat_pad():
 def test_relit_keeps_the_instrument_ratio_to_the_pad():
     image = pad_image(200, 260, 2, angle_deg=30, seed=2)
     truth = instrument_mask(200, 260, 2, angle_deg=30) > 0
-    out = relit(image, window_px=41, scale=4).astype(float)
+    out = relit(image, pad_light(image, window_px=41, scale=4)).astype(float)
     expected = RELIT_LEVEL * image[truth].astype(float) / np.asarray(PAD_BGR, float)
     # The steel's mean colour relit: its ratio to the pad times the relit grey.
     assert out[truth].mean(axis=0) == pytest.approx(expected.mean(axis=0), rel=0.05)
@@ -134,7 +136,26 @@ def test_relit_keeps_the_instrument_ratio_to_the_pad():
 
 def test_relit_refuses_a_window_smaller_than_three_shrunk_pixels():
     with pytest.raises(ValueError, match="window_px >= 3"):
-        relit(_flat(), window_px=8, scale=4)
+        pad_light(_flat(), window_px=8, scale=4)
+    with pytest.raises(ValueError, match="positive"):
+        unexplained(_flat(12, 16), _flat(), tolerance=0)
+
+
+def test_the_smooth_field_explains_a_gradient_not_a_shadow():
+    # The share of the pad whose light the quadratic field misses: none of a linear gradient
+    # (a quadratic fits it); of a shadow over half the pad, more than the gate's 0.2 (the
+    # field's compromise misses some of the lit half too).
+    image = pad_image(236, 300, 2, angle_deg=20, seed=4)
+    ramp = np.linspace(1.0, 0.6, 300)[None, :, None]
+    gradient = np.clip(image * ramp, 0, 255).astype(np.uint8)
+    shadow = _shadowed(image, darkening=0.3, columns=slice(150, None))
+    missed = {}
+    for name, lit in (("gradient", gradient), ("shadow", shadow)):
+        frame, _ = robust_pad_frame(lit, step_px=4, outlier_sigmas=3.0, iterations=2)
+        light = pad_light(lit, window_px=41, scale=4)
+        missed[name] = unexplained(light, frame, tolerance=0.05)
+    assert missed["gradient"] < 0.05
+    assert 0.4 < missed["shadow"] < 0.8
 
 
 @pytest.mark.parametrize(("kind", "angle_deg"), [(2, 20.0), (1, -15.0), (0, 40.0)])
@@ -167,25 +188,32 @@ def test_the_instrument_is_cut_from_the_relit_picture():
     assert np.array_equal(fit_pad_scene(image, ROBUST)[2], image)  # robust: as it is
 
 
-def test_the_shading_model_relights_every_frame_it_is_given():
-    # A model fitted on the clean pad image, then a frame with the arm's shadow: the frame is
-    # relit by its own light, so the same model still finds the instrument alone.
+def test_the_shading_model_is_robust_unless_the_light_has_a_shadow():
+    # A clean picture keeps the robust model (same mask); a shadowed one gets the relit
+    # model, which relights every frame it is given: the same mask as the fit's own.
     image = pad_image(236, 300, 1, angle_deg=-15, seed=6)
     truth = instrument_mask(236, 300, 1, angle_deg=-15)
-    model = fit_pad(image, SHADING)
-    assert model.shading == (41, 4)
+    clean = fit_pad(image, SHADING)
+    assert clean.shading is None
+    assert np.array_equal(
+        fit_pad_foreground(image, SHADING)[1], fit_pad_foreground(image, ROBUST)[1]
+    )
     # (An edge along the shaft within half a window of it, rows 100 on, still leaves a sliver
     # of relit pad along the edge: IoU ~0.65, the known failure the README reports.)
     shadowed = _shadowed(image, darkening=0.5, rows=slice(None, 140))
+    model = fit_pad(shadowed, SHADING)
+    assert model.shading == (41, 4)
     mask = foreground_mask(model, shadowed, smooth_px=SHADING.smooth_px)
     assert _iou(mask, truth) >= 0.9
     assert np.array_equal(mask, fit_pad_foreground(shadowed, SHADING)[1])
-    assert fit_pad(image, ROBUST).shading is None
 
 
-def test_the_shading_mask_is_unmoved_by_a_warmer_lamp():
-    image = pad_image(236, 300, 3, angle_deg=40, seed=7)
+def test_relighting_is_unmoved_by_a_warmer_lamp():
+    image = _shadowed(
+        pad_image(236, 300, 3, angle_deg=40, seed=7), darkening=0.4, rows=slice(150, None)
+    )
     _, clean = fit_pad_foreground(image, SHADING)
     warm = cv2.convertScaleAbs(image * np.array([0.85, 1.0, 1.15]))
-    _, lit = fit_pad_foreground(warm, SHADING)
+    model, lit = fit_pad_foreground(warm, SHADING)
+    assert model.shading is not None
     assert _iou(lit, clean) >= 0.9

@@ -25,12 +25,15 @@ Two methods (``recognition.background.method``):
     field is fitted to the whole picture with the instrument excluded iteratively
     (:func:`~rsn.recognition.pad_fit.robust_pad_frame`).
 ``shading``
-    Shadow-invariant: the picture cut and denoised as ``robust``, then RELIT: divided by its
-    own light, a piecewise field that keeps shadow edges
-    (:func:`~rsn.recognition.pad_fit.relit`), times a fixed grey. A cast shadow, a gradient
-    or a warmer lamp multiplies pad and steel alike, so the relit picture is the scene under
-    uniform light; the model is that uniform pad (the frame is grey ``RELIT_LEVEL``), its
-    variance the relit pad's robust spread. The instrument's
+    ``robust``, unless its smooth field misses the pad's light (a median that keeps shadow
+    edges, :func:`~rsn.recognition.pad_fit.pad_light`) by more than ``shading_tolerance``
+    over more than ``shading_min_fraction`` of the picture
+    (:func:`~rsn.recognition.pad_fit.unexplained`): a cast shadow. Then the picture is
+    RELIT: divided by that light, times a fixed grey
+    (:func:`~rsn.recognition.pad_fit.relit`). A cast shadow, a gradient or a warmer lamp
+    multiplies pad and steel alike, so the relit picture is the scene under uniform light;
+    the model is that uniform pad (the frame is grey ``RELIT_LEVEL``), its variance the
+    relit pad's robust spread. The instrument's
     reflectance ratio to the pad survives a shadow, its absolute contrast does not (the
     ``robust`` model's failure). On the robot the light is estimated anew in every frame (the
     arm's shadow moves); only the variance is the empty pad's.
@@ -47,8 +50,10 @@ from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
     content_box,
     empty_pad_frame,
+    pad_light,
     relit,
     robust_pad_frame,
+    unexplained,
 )
 from rsn.recognition.settings import BackgroundSettings
 
@@ -75,8 +80,9 @@ class PadModel:
     denoise_px : int
         Side of the median filter an image passes before it meets the model (0: none).
     shading : (int, int) or None
-        ``(window_px, scale)`` of :func:`~rsn.recognition.pad_fit.relit`: an image is
-        relit by its own light before it meets the model (``shading``); None: as it is.
+        ``(window_px, scale)`` of :func:`~rsn.recognition.pad_fit.pad_light`: an image is
+        relit by its own light before it meets the model (``shading``, fitted on a shadowed
+        picture); None: as it is.
     """
 
     frame: np.ndarray
@@ -156,18 +162,6 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
         frame, variance = empty_pad_frame(
             image, ring_px=settings.ring_px, inset_px=settings.inset_px
         )
-    elif settings.method == "shading":
-        box, size = content_box(image), settings.denoise_px
-        top, bottom, left, right = box
-        shading = (settings.shading_window_px, settings.shading_scale)
-        picture = _relit(_denoised(image[top:bottom, left:right], size), shading)
-        # The relit pad is grey RELIT_LEVEL by construction; its spread about it (robust: the
-        # instrument is a minority), on the fit's grid like `robust`.
-        frame = np.full_like(picture, int(RELIT_LEVEL))
-        step = settings.fit_step_px
-        grid = picture[step // 2 :: step, step // 2 :: step].reshape(-1, 3).astype(np.float32)
-        spread = _MAD_TO_SIGMA * np.median(np.abs(grid - RELIT_LEVEL), axis=0)
-        variance = float(np.mean(spread**2))
     else:
         box, size = content_box(image), settings.denoise_px
         top, bottom, left, right = box
@@ -178,6 +172,25 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
             outlier_sigmas=settings.outlier_sigmas,
             iterations=settings.iterations,
         )
+        if settings.method == "shading":
+            light = pad_light(
+                picture, window_px=settings.shading_window_px, scale=settings.shading_scale
+            )
+            missed = unexplained(light, frame, tolerance=settings.shading_tolerance)
+            # Relit only when the smooth field misses a shadow's worth of the pad: a picture
+            # it explains keeps the robust model, and every uniform-light result with it.
+            if missed > settings.shading_min_fraction:
+                shading = (settings.shading_window_px, settings.shading_scale)
+                picture = relit(picture, light)
+                # The relit pad is grey RELIT_LEVEL by construction; its spread about it
+                # (robust: the instrument is a minority), on the fit's grid.
+                frame = np.full_like(picture, int(RELIT_LEVEL))
+                step = settings.fit_step_px
+                grid = picture[step // 2 :: step, step // 2 :: step].reshape(-1, 3)
+                spread = _MAD_TO_SIGMA * np.median(
+                    np.abs(grid.astype(np.float32) - RELIT_LEVEL), axis=0
+                )
+                variance = float(np.mean(spread**2))
     variance = float(np.clip(variance, _VAR_MIN, _VAR_MAX))
     subtractor = cv2.createBackgroundSubtractorMOG2(
         history=1, varThreshold=settings.var_threshold, detectShadows=False
@@ -245,7 +258,7 @@ def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.nda
 
 def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
     window_px, scale = shading
-    return relit(picture, window_px=window_px, scale=scale)
+    return relit(picture, pad_light(picture, window_px=window_px, scale=scale))
 
 
 def _denoised(image: np.ndarray, size: int) -> np.ndarray:

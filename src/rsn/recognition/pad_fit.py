@@ -9,10 +9,11 @@ Two reconstructions of the pad's illumination as a quadratic field per channel:
 * :func:`robust_pad_frame` fits it to the whole image, refitting on the pixels close to the
   previous fit: the instrument is a minority of the image and drops out, wherever it lies.
 
-A smooth field cannot follow a cast shadow's edge. :func:`relit` divides the image by a
-piecewise one: a large median filter of the image, which keeps a straight step or ramp of the
-light where it is (the median of a step is the step) and drops the thin instrument (a
-minority of every window it lies in).
+A smooth field cannot follow a cast shadow's edge. :func:`pad_light` is a piecewise one: a
+large median filter of the image, which keeps a straight step or ramp of the light where it
+is (the median of a step is the step) and drops the thin instrument (a minority of every
+window it lies in); :func:`unexplained` measures how much of it the smooth field misses, and
+:func:`relit` divides the image by it.
 
 :func:`content_box` finds the rows and columns of padding at an image's border (a replicated
 border line or a flat fill), which carry no picture.
@@ -128,14 +129,8 @@ def robust_pad_frame(
     return _field(coefficients, width, height), _robust_variance(residual[inliers])
 
 
-def relit(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
-    """`image` under uniform light: divided by the pad's light, shadow edges kept.
-
-    The light is a `window_px` median of the image (the pad's colour at every pixel, the
-    instrument dropped); the relit image is ``RELIT_LEVEL * image / light`` per channel: the
-    pad is grey ``RELIT_LEVEL`` whatever its light and colour, the steel its reflectance ratio
-    to the pad times that, so a shadow, an exposure or a colour shift of the lamp leaves it
-    unchanged.
+def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
+    """The pad's light behind `image`, shadow edges kept: a `window_px` median, shrunk.
 
     Parameters
     ----------
@@ -145,13 +140,13 @@ def relit(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
         Side of the median's window in the image's pixels. Wider than twice the instrument's
         widest part (the median must see more pad than steel), narrower than the shadows.
     scale : int, keyword-only
-        The median runs on the image shrunk by this factor (area-averaged) and the light is
-        enlarged back, edge-aware (below): the cost falls by `scale` squared.
+        The median runs on the image shrunk by this factor (area-averaged): the cost falls by
+        `scale` squared.
 
     Returns
     -------
-    (H, W, 3) uint8
-        The relit image (saturated at 255).
+    (H // scale, W // scale, 3) uint8
+        The light at the shrunk size (at least 1 x 1).
     """
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
@@ -164,7 +159,52 @@ def relit(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
         image, (max(width // scale, 1), max(height // scale, 1)), interpolation=cv2.INTER_AREA
     )
     # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
-    light = cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
+    return cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
+
+
+def unexplained(light: np.ndarray, frame: np.ndarray, *, tolerance: float) -> float:
+    """Share of the pad whose `light` (:func:`pad_light`) the smooth `frame` misses by more
+    than `tolerance` (a fraction of the frame, in any channel): a cast shadow's area.
+
+    Parameters
+    ----------
+    light : (h, w, 3) uint8
+    frame : (H, W, 3) uint8
+        The quadratic field (:func:`robust_pad_frame`), shrunk to `light`'s size here.
+    tolerance : float, keyword-only
+
+    Returns
+    -------
+    float
+        In [0, 1].
+    """
+    if tolerance <= 0:
+        raise ValueError(f"tolerance={tolerance} must be positive")
+    height, width = light.shape[:2]
+    field = cv2.resize(frame, (width, height), interpolation=cv2.INTER_AREA).astype(np.float32)
+    ratio = light.astype(np.float32) / np.maximum(field, 1.0)
+    return float(np.mean(np.abs(ratio - 1.0).max(axis=2) > tolerance))
+
+
+def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
+    """`image` under uniform light: divided by the pad's `light`, times ``RELIT_LEVEL``.
+
+    The relit image is ``RELIT_LEVEL * image / light`` per channel: the pad is grey
+    ``RELIT_LEVEL`` whatever its light and colour, the steel its reflectance ratio to the pad
+    times that, so a shadow, an exposure or a colour shift of the lamp leaves it unchanged.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+    light : (h, w, 3) uint8
+        :func:`pad_light` of `image`, enlarged here edge-aware (below).
+
+    Returns
+    -------
+    (H, W, 3) uint8
+        The relit image (saturated at 255).
+    """
+    height, width = image.shape[:2]
     # Enlarged bilinearly, a step of the light becomes a ramp `scale` px wide, and the relit
     # pad a bright and a dark line along every shadow edge. Edge-aware enlargement: each pixel
     # takes, of the bilinear light and those of the light's 3x3 minimum and maximum (the

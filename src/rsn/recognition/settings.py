@@ -43,7 +43,10 @@ class BackgroundSettings:
         this side first.
     shading_window_px, shading_scale : int
         The ``shading`` method's light: a median of this side (px), computed on the picture
-        shrunk by `shading_scale` (:func:`rsn.recognition.pad_fit.relit`).
+        shrunk by `shading_scale` (:func:`rsn.recognition.pad_fit.pad_light`).
+    shading_tolerance, shading_min_fraction : float
+        ``shading`` relights a picture when its light departs from the smooth field by more
+        than `shading_tolerance` (a fraction) over more than `shading_min_fraction` of it.
     var_threshold : float
         MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
     smooth_px : int
@@ -59,6 +62,8 @@ class BackgroundSettings:
     denoise_px: int
     shading_window_px: int
     shading_scale: int
+    shading_tolerance: float
+    shading_min_fraction: float
     var_threshold: float
     smooth_px: int
 
@@ -77,6 +82,8 @@ class BackgroundSettings:
             denoise_px=int,
             shading_window_px=int,
             shading_scale=int,
+            shading_tolerance=float,
+            shading_min_fraction=float,
             var_threshold=float,
             smooth_px=int,
         )

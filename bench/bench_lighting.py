@@ -12,9 +12,9 @@ eleven duplicate pairs the stage merges are not merged here). For each backgroun
   fitted on the clean images of the training folds (TRAIN_VARIANTS variants of each original,
   fewer than the stage's 32 to keep the bench short), scored on TEST_VARIANTS lit variants of
   each test original (not found = wrong, counted apart), with a 95 % group-bootstrap interval;
-* cost: background model + ``locate`` + ROI-HOG per clean image, one core, the ratio of
-  ``shading`` to ``robust`` in this run (on this data set both are fitted per image);
-  ``--cost`` measures it alone.
+* cost: background model + ``locate`` + ROI-HOG per image, one core, the ratio of
+  ``shading`` to ``robust`` in this run (on this data set both are fitted per image), on
+  clean images and under a hard shadow; ``--cost`` measures it alone.
 """
 
 from __future__ import annotations
@@ -89,7 +89,7 @@ def main() -> None:
     keys = sorted(images)
     if "--cost" in sys.argv[1:]:
         # The cost alone (the masks and accuracies do not depend on how fast they are made).
-        _cost(base, [images[key] for key in keys if key[1] % 32 in TEST_VARIANTS])
+        _cost(base, [images[key] for key in keys if key[1] % 32 in TEST_VARIANTS], seed)
         return
     labels = np.array([cls for cls, _ in keys])
     groups = np.array([cls * 100 + y // 32 for cls, y in keys])
@@ -166,26 +166,31 @@ def main() -> None:
         f"p10 {np.quantile(agreement, 0.1):.3f}"
     )
 
-    _cost(base, [images[keys[r]] for r in test_rows])
+    _cost(base, [images[keys[r]] for r in test_rows], seed)
 
 
-def _cost(base: ChainSettings, images: list[np.ndarray]) -> None:
-    cost_images = images[:COST_IMAGES]
-    cost = {}
-    for method in METHODS:
-        settings = with_method(base, method)
-        passes = []
-        for _ in range(REPEATS):
-            start = time.perf_counter()
-            for image in cost_images:
-                describe(image, settings, features=("roi_hog",))
-            passes.append((time.perf_counter() - start) / len(cost_images))
-        cost[method] = 1e3 * statistics.median(passes)
-    print(
-        f"cost per image (model + locate + ROI-HOG, {len(cost_images)} clean images, one core): "
-        f"robust {cost['robust']:.2f} ms, shading {cost['shading']:.2f} ms, "
-        f"ratio {cost['shading'] / cost['robust']:.2f}"
-    )
+def _cost(base: ChainSettings, images: list[np.ndarray], seed: int) -> None:
+    # On clean images (``shading`` keeps the robust model after its test) and under a hard
+    # shadow of darkening 0.4 (``shading`` relights).
+    clean = images[:COST_IMAGES]
+    shadow = Perturbation("shadow_hard", 0.4, seed)
+    shadowed = [shadow(image, row) for row, image in enumerate(clean)]
+    for name, batch in (("clean", clean), ("shadowed (hard 0.4)", shadowed)):
+        cost = {}
+        for method in METHODS:
+            settings = with_method(base, method)
+            passes = []
+            for _ in range(REPEATS):
+                start = time.perf_counter()
+                for image in batch:
+                    describe(image, settings, features=("roi_hog",))
+                passes.append((time.perf_counter() - start) / len(batch))
+            cost[method] = 1e3 * statistics.median(passes)
+        print(
+            f"cost per image (model + locate + ROI-HOG, {len(batch)} {name} images, one core): "
+            f"robust {cost['robust']:.2f} ms, shading {cost['shading']:.2f} ms, "
+            f"ratio {cost['shading'] / cost['robust']:.2f}"
+        )
 
 
 if __name__ == "__main__":

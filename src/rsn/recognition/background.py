@@ -10,7 +10,7 @@ reconstruction uses nothing but the image's own colours, so it never sees the im
 aspect ratio. On the robot the model would be built once per pad, from a real empty frame;
 here it is built per image (``bench/bench_recognition.py`` times both).
 
-Two methods (``recognition.background.method``):
+Three methods (``recognition.background.method``):
 
 ``ring``
     The field fitted to a ring just inside the border
@@ -33,10 +33,10 @@ Two methods (``recognition.background.method``):
     (:func:`~rsn.recognition.pad_fit.relit`). A cast shadow, a gradient or a warmer lamp
     multiplies pad and steel alike, so the relit picture is the scene under uniform light;
     the model is that uniform pad (the frame is grey ``RELIT_LEVEL``), its variance the
-    relit pad's robust spread. The instrument's
-    reflectance ratio to the pad survives a shadow, its absolute contrast does not (the
-    ``robust`` model's failure). On the robot the light is estimated anew in every frame (the
-    arm's shadow moves); only the variance is the empty pad's.
+    relit pad's robust spread. The instrument's reflectance ratio to the pad survives a
+    shadow, its absolute contrast does not (the ``robust`` model's failure). A relit model
+    relights every frame it is given by that frame's own light (on the robot the arm's
+    shadow moves); the test is made once, when the model is fitted.
 """
 
 from __future__ import annotations

@@ -676,6 +676,7 @@ stages:
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.segmentation_reports}/figures
       - ${paths.grasp_metrics}
+      - ${paths.grasp_depth_model}
       - ${paths.grasp_tray}
       - ${paths.grasp_figures}
       - ${paths.recognition_reports}/metrics.json

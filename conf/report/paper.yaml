@@ -109,9 +109,38 @@ experiments:
       - {label: "powered: time per pick, OLG (simulated s)", paper: null, key: powered_protocols.olg.time_per_pick_s.mean}
       - {label: "powered: time per pick, RG (simulated s)", paper: null, key: powered_protocols.rg.time_per_pick_s.mean}
       - {label: "powered: time per pick, ARG (simulated s)", paper: null, key: powered_protocols.arg.time_per_pick_s.mean}
+      - {label: "powered: optical normal error, flat piles, median (deg)", paper: null, key: normal_error_deg.flat.optical.median}
+      - {label: "powered: optical normal error, flat piles, p90 (deg)", paper: null, key: normal_error_deg.flat.optical.p90}
+      - {label: "powered: optical normal error, standing piles, median (deg)", paper: null, key: normal_error_deg.standing.optical.median}
+      - {label: "powered: optical normal error, standing piles, p90 (deg)", paper: null, key: normal_error_deg.standing.optical.p90}
+      - {label: "powered: approach error with the hand-eye error, flat piles, median (deg)", paper: null, key: normal_error_deg.flat.approach.median}
+      - {label: "dose-response: added error at which OLG's fitted curve falls to the paper's 0.64 (deg)", paper: null, key: dose_response.olg_error_at_paper_rate}
+      - {label: "dose-response: that error, 95% interval low", paper: null, key: dose_response.olg_error_at_paper_rate_ci.low}
+      - {label: "dose-response: that error, 95% interval high", paper: null, key: dose_response.olg_error_at_paper_rate_ci.high}
+      - {label: "dose-response: OLG logistic slope (per deg)", paper: null, key: dose_response.olg.slope}
+      - {label: "dose-response: RG logistic slope (per deg)", paper: null, key: dose_response.rg.slope}
       - {label: "sensing bench: median tilt error, tilts up to 20 deg (deg)", paper: null, key: sensing.tilt_error_median_deg}
       - {label: "sensing bench: p90 tilt error, tilts up to 20 deg (deg)", paper: null, key: sensing.tilt_error_p90_deg}
       - {label: "sensing bench: correlation of estimated and true tilt", paper: null, key: sensing.tilt_correlation}
+  - name: "The rig's depth camera against the dataset's Kinect images (grasp_depth_model; statistics of the held-out half of the 60 originals, the camera fitted on the other half; levels are 8-bit depth levels, about a millimetre)"
+    metrics: ${paths.grasp_depth_model}
+    config: grasp.depth_model
+    rows:
+      - {label: "dataset: tray patch noise, 8 x 8 plane residual (levels)", paper: null, key: real.patch_noise.mean}
+      - {label: "kinect camera: tray patch noise (levels)", paper: null, key: synthetic.kinect.patch_noise}
+      - {label: "ideal camera: tray patch noise (levels)", paper: null, key: synthetic.ideal.patch_noise}
+      - {label: "dataset: noise autocorrelation at 2 px", paper: null, key: real.autocorrelation_2.mean}
+      - {label: "kinect camera: noise autocorrelation at 2 px", paper: null, key: synthetic.kinect.autocorrelation_2}
+      - {label: "ideal camera: noise autocorrelation at 2 px", paper: null, key: synthetic.ideal.autocorrelation_2}
+      - {label: "dataset: 10-90% depth edge rise across pile boundaries (px)", paper: null, key: real.edge_rise_depth.mean}
+      - {label: "dataset: the same across the colour edge (px)", paper: null, key: real.edge_rise_colour.mean}
+      - {label: "kinect camera: depth edge rise (px)", paper: null, key: synthetic.kinect.edge_rise_depth}
+      - {label: "ideal camera: depth edge rise (px)", paper: null, key: synthetic.ideal.edge_rise_depth}
+      - {label: "dataset: isolated steel's standout above the tray (levels)", paper: null, key: real.standout_isolated.mean}
+      - {label: "kinect camera: isolated steel's standout (levels)", paper: null, key: synthetic.kinect.standout_isolated}
+      - {label: "ideal camera: isolated steel's standout (levels)", paper: null, key: synthetic.ideal.standout_isolated}
+      - {label: "KS test of the tray patch noise, p: kinect camera", paper: null, key: ks_p.kinect}
+      - {label: "KS test of the tray patch noise, p: ideal camera", paper: null, key: ks_p.ideal}
   - name: "Instrument recognition (Figure 14, grouped 5-fold CV; caveat: each class is ONE physical instrument, so this tests new poses of the same 5 instruments, not new instruments)"
     metrics: ${paths.recognition_reports}/metrics.json
     config: recognition
@@ -235,10 +264,15 @@ figures:
     config: grasp.analysis
     path: ${paths.grasp_figures}/sensing_bench.png
   - number: "G2"
-    title: Sensitivity to orientation error
-    caption: "Pick success of RG and OLG against the orientation error added to the pose estimate, with Wilson 95% intervals (paired scenes per level)."
+    title: Dose-response to orientation error
+    caption: "Pick success of RG and OLG against the orientation error added to the pose estimate, with Wilson 95% intervals (paired scenes per level), the fitted logistic curves, the paper's two rates (dotted) and the added error at which OLG's curve falls to the paper's 0.64 (dashed)."
     config: grasp.analysis
     path: ${paths.grasp_figures}/sensitivity.png
+  - number: "G3"
+    title: The depth camera
+    caption: "Two of the dataset's originals (colour and Kinect depth) beside a rig scene under the fitted kinect camera and the ideal one; depth contrast-stretched (2nd-98th percentile), nearer is brighter."
+    config: grasp.depth_model
+    path: ${paths.grasp_figures}/depth_model.png
   - number: "14"
     title: Recognition accuracy
     caption: "Accuracy of HOG, EFD and ROI-HOG features with five classifiers (grouped 5-fold CV, mean and standard deviation), with the average and maximum over classifiers."

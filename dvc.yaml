@@ -1,9 +1,26 @@
 # The pipeline. Paths come from params.yaml (`paths:`), so each is written once, in conf/paths.
 # Each stage lists only the params it reads.
 stages:
+  # First: every other stage depends on its token, so a bad parameter stops `dvc repro` here,
+  # before DVC removes any stage's outputs. It hashes the whole params.yaml (a misspelt key
+  # anywhere reruns it) and conf/ (the schema's keys and types).
+  check_params:
+    cmd: python stages/check_params.py --params params.yaml
+    deps:
+      - stages/check_params.py
+      - src/rsn/check_params.py
+      - src/rsn/schema.py
+      - conf
+    params:
+      - params.yaml:
+    outs:
+      - ${paths.params_check}:
+          cache: false
+
   download:
     cmd: python stages/download.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/download.py
       - src/rsn/dataset/download.py
       - src/rsn/dataset/archive.py
@@ -20,6 +37,7 @@ stages:
   augment_segmentation:
     cmd: python stages/augment_segmentation.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/augment_segmentation.py
       - src/rsn/augment/augment_segmentation.py
       - src/rsn/augment/labelme.py
@@ -37,6 +55,7 @@ stages:
   augment_recognition:
     cmd: python stages/augment_recognition.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/augment_recognition.py
       - src/rsn/augment/alignment.py
       - src/rsn/augment/augment_recognition.py
@@ -65,6 +84,7 @@ stages:
   segment_proposed:
     cmd: python stages/segment_proposed.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/segment_proposed.py
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
@@ -97,6 +117,7 @@ stages:
   segment_proposed_plus:
     cmd: python stages/segment_proposed_plus.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/segment_proposed_plus.py
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
@@ -132,6 +153,7 @@ stages:
   segment_grabcut:
     cmd: python stages/segment_grabcut.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/segment_grabcut.py
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
@@ -167,6 +189,7 @@ stages:
   segment_snake:
     cmd: python stages/segment_snake.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/segment_snake.py
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
@@ -202,6 +225,7 @@ stages:
   segment_report:
     cmd: python stages/segment_report.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/segment_report.py
       - src/rsn/figures.py
       - src/rsn/imagestore.py
@@ -241,6 +265,7 @@ stages:
   recognize_features:
     cmd: python stages/recognize_features.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/recognize_features.py
       - src/rsn/recognition/recognize_features.py
       - src/rsn/recognition/settings.py
@@ -274,6 +299,7 @@ stages:
   recognize_evaluate:
     cmd: python stages/recognize_evaluate.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/recognize_evaluate.py
       - src/rsn/recognition/recognize_evaluate.py
       - src/rsn/recognition/evaluation.py
@@ -312,6 +338,7 @@ stages:
   recognize_search:
     cmd: python stages/recognize_search.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/recognize_search.py
       - src/rsn/recognition/recognize_search.py
       - src/rsn/recognition/evaluation.py
@@ -344,6 +371,7 @@ stages:
   recognize_robustness:
     cmd: python stages/recognize_robustness.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/recognize_robustness.py
       - src/rsn/recognition/recognize_robustness.py
       - src/rsn/recognition/robustness.py
@@ -387,6 +415,7 @@ stages:
   grasp_calibrate_sigma:
     cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_calibrate_sigma.py
       - src/rsn/grasp/calibrate_sigma.py
       - src/rsn/grasp/camera.py
@@ -414,6 +443,7 @@ stages:
   grasp_sensing_bench:
     cmd: python stages/grasp_sensing_bench.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_sensing_bench.py
       - src/rsn/grasp/sensing_bench.py
       - src/rsn/grasp/calibration.py
@@ -440,6 +470,7 @@ stages:
   grasp_simulate:
     cmd: python stages/grasp_simulate.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_simulate.py
       - src/rsn/grasp/simulate.py
       - src/rsn/grasp/protocol.py
@@ -481,9 +512,27 @@ stages:
       - ${paths.grasp_simulation}:
           cache: false
 
+  # A real robot's logs (grasp.source = logs), validated before grasp_analyse runs: a bad log
+  # stops here and leaves the last good analysis in place (its outputs are cache: false).
+  grasp_check_logs:
+    cmd: python stages/grasp_check_logs.py --params params.yaml
+    deps:
+      - ${paths.params_check}
+      - stages/grasp_check_logs.py
+      - src/rsn/grasp/check_logs.py
+      - src/rsn/grasp/traces.py
+      - ${grasp.logs}
+    params:
+      - grasp.source
+      - grasp.logs
+    outs:
+      - ${paths.grasp_logs_check}:
+          cache: false
+
   grasp_analyse:
     cmd: python stages/grasp_analyse.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_analyse.py
       - src/rsn/figures.py
       - src/rsn/grasp/grasp_analyse.py
@@ -497,6 +546,7 @@ stages:
       - src/rsn/grasp/traces.py
       - src/rsn/grasp/instruments.py
       - src/rsn/grasp/pose.py
+      - ${paths.grasp_logs_check}
       - ${paths.grasp_traces}
       - ${paths.grasp_trials}
       - ${paths.grasp_sigma}
@@ -528,6 +578,7 @@ stages:
   grasp_tray:
     cmd: python stages/grasp_tray.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_tray.py
       - src/rsn/grasp/grasp_tray.py
       - src/rsn/grasp/tray_scene.py
@@ -579,6 +630,7 @@ stages:
   grasp_pose_figure:
     cmd: python stages/grasp_pose_figure.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/grasp_pose_figure.py
       - src/rsn/figures.py
       - src/rsn/grasp/pose_figure.py
@@ -602,6 +654,7 @@ stages:
   claims:
     cmd: python stages/claims.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/claims.py
       - src/rsn/report/claims.py
       - src/rsn/report/metrics.py
@@ -620,6 +673,7 @@ stages:
   report:
     cmd: python stages/report.py --params params.yaml
     deps:
+      - ${paths.params_check}
       - stages/report.py
       - src/rsn/report/report.py
       - src/rsn/report/metrics.py

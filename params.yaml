@@ -4,6 +4,7 @@ paths:
   manifest: manifest/surgical-instrument-dataset.sha256
   dataset_mirror: ../shared/datasets/Surgical-Instrument-Dataset-master.zip
   raw: data/raw
+  params_check: reports/params_check.json
   augmented: data/augmented
   segmentation_set: data/augmented/segmentation
   recognition_published: data/augmented/recognition_published
@@ -22,6 +23,7 @@ paths:
   grasp_validation: data/grasp/sigma_validation.csv
   grasp_sensing_bench: data/grasp/sensing_bench.csv
   grasp_reports: reports/grasp
+  grasp_logs_check: reports/grasp/logs_check.json
   grasp_sigma: reports/grasp/sigma.json
   grasp_simulation: reports/grasp/simulation.json
   grasp_metrics: reports/grasp/metrics.json
@@ -1310,6 +1312,7 @@ tracking:
   enabled: true
   uri: sqlite:///mlflow.db
   experiment: rsn
+  unreachable: fail
 profile:
   name: full
 seed: 20170101

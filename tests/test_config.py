@@ -53,6 +53,8 @@ def test_dvc_yaml_paths_come_from_params() -> None:
             path = next(iter(out)) if isinstance(out, dict) else out
             assert path.startswith("${paths."), f"stage {name}: out {path} not templated"
         for key in stage.get("params", []):
+            if isinstance(key, dict):  # ``- params.yaml:``: the whole file
+                continue
             node = params
             for part in key.split("."):
                 assert part in node, f"stage {name}: param {key} not in params.yaml"
@@ -83,9 +85,16 @@ def test_a_stage_that_reads_an_unlisted_key_fails(tmp_path: Path, compose_config
 
 
 def test_no_stage_hashes_the_worker_count() -> None:
-    """``jobs`` decides how fast, never what: a stage listing it would rerun on ``jobs=1``."""
+    """``jobs`` decides how fast, never what: a stage listing it would rerun on ``jobs=1``.
+
+    ``check_params`` hashes the whole file, ``jobs`` too: it reruns, but its token is the same
+    for every valid configuration, so nothing downstream does.
+    """
     for name, stage in yaml.safe_load((CONF_DIR.parent / "dvc.yaml").read_text())["stages"].items():
         for key in stage.get("params", []):
+            if isinstance(key, dict):
+                assert name == "check_params", f"stage {name} hashes the whole params.yaml"
+                continue
             assert key != "jobs" and not key.startswith("jobs."), f"stage {name} lists {key}"
 
 
@@ -99,6 +108,9 @@ _WRAPPERS = {
     "rsn/__init__.py",
     "rsn/stagespec.py",
     "rsn/guardian.py",
+    # Checks the configuration before a stage runs, and cannot change what it writes; it is a
+    # dep of check_params, the stage that reruns when the schema changes.
+    "rsn/schema.py",
 }
 
 

@@ -7,6 +7,8 @@ manifest: manifest/surgical-instrument-dataset.sha256
 # RSN_DATASET_MIRROR replaces it, null means no mirror (and RSN_DATASET_MIRROR is ignored too).
 dataset_mirror: ../shared/datasets/Surgical-Instrument-Dataset-master.zip
 raw: ${.data}/raw
+# check_params' token: every stage depends on it, so DVC checks the parameters first.
+params_check: ${.reports}/params_check.json
 # augment
 augmented: ${.data}/augmented
 segmentation_set: ${.augmented}/segmentation
@@ -29,6 +31,8 @@ grasp_trials: ${.grasp}/trials.csv
 grasp_validation: ${.grasp}/sigma_validation.csv
 grasp_sensing_bench: ${.grasp}/sensing_bench.csv
 grasp_reports: ${.reports}/grasp
+# grasp_check_logs' summary of the real robot's logs (grasp.source = logs) it validated
+grasp_logs_check: ${.grasp_reports}/logs_check.json
 grasp_sigma: ${.grasp_reports}/sigma.json
 grasp_simulation: ${.grasp_reports}/simulation.json
 grasp_metrics: ${.grasp_reports}/metrics.json

@@ -14,8 +14,10 @@ this module is its wrapper. It runs the stage two ways:
     every output, data and reports, under its job folder (:func:`rsn.stagespec.place_paths`),
     so no sweep ever touches what DVC tracks.
 
-Either way the stage sees only its own config (:func:`rsn.stagespec.stage_view`: the keys its
-``dvc.yaml`` ``params:`` list names, plus ``paths``, ``tracking`` and ``jobs``), runs as one
+Either way the whole configuration is checked against its schema first (:mod:`rsn.schema`),
+before any file is touched, and the stage sees only its own config
+(:func:`rsn.stagespec.stage_view`: the keys its ``dvc.yaml`` ``params:`` list names, plus
+``paths``, ``tracking`` and ``jobs``), runs as one
 MLflow run (:mod:`rsn.tracking`) holding those params, its metrics and its artifacts, and takes
 its worker processes down with it (:mod:`rsn.guardian`). Bad input (a ``ValueError``) is one
 line on stderr, never a traceback.
@@ -35,7 +37,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from rsn import guardian, tracking
+from rsn import guardian, schema, tracking
 from rsn.config import CONF_DIR
 from rsn.stagespec import StageSpec, place_paths, stage_params, stage_view, staged_inputs
 
@@ -53,6 +55,7 @@ def execute(
     workspace: Path,
     job_dir: Path | None = None,
     tags: dict[str, str] | None = None,
+    source: str = "params.yaml",
 ) -> dict[str, Any]:
     """Run `run` on the view of `config` for stage `spec`, as one MLflow run; return its result.
 
@@ -70,8 +73,16 @@ def execute(
         The Hydra job folder that receives every output; ``None`` writes the workspace.
     tags : dict, keyword-only
         Extra MLflow tags (the Hydra trial).
+    source : str, keyword-only
+        What `config` came from, for the error lines.
+
+    Raises
+    ------
+    ValueError
+        When `config` breaks the schema (:func:`rsn.schema.check`), before anything is written.
     """
     resolved = OmegaConf.to_container(config, resolve=True)
+    schema.check(resolved, source)
     paths = place_paths(resolved["paths"], spec, workspace=workspace, job_dir=job_dir)
     for source, copy in staged_inputs(
         resolved["paths"], spec, workspace=workspace, job_dir=job_dir
@@ -174,7 +185,7 @@ def stage_main(stage: str, run: StageFn) -> None:
     if argv[:1] == ["--params"]:
         try:
             config = params_config(argv[1:])
-            execute(spec, run, config, workspace=Path.cwd(), tags=_dvc_tags())
+            execute(spec, run, config, workspace=Path.cwd(), tags=_dvc_tags(), source=argv[1])
         except ValueError as error:
             raise SystemExit(f"{stage}: error: {error}") from None
         return
@@ -209,7 +220,15 @@ def _hydra_main(spec: StageSpec, run: StageFn) -> None:
             }
         job_dir = Path(hydra_cfg.runtime.output_dir)
         try:
-            execute(spec, run, config, workspace=WORKSPACE, job_dir=job_dir, tags=tags)
+            execute(
+                spec,
+                run,
+                config,
+                workspace=WORKSPACE,
+                job_dir=job_dir,
+                tags=tags,
+                source="conf/ with overrides " + repr(" ".join(hydra_cfg.overrides.task)),
+            )
         except ValueError as error:
             if label is None:  # a single run: the one line, as in --params mode
                 raise SystemExit(f"{spec.name}: error: {error}") from None

@@ -34,12 +34,17 @@ _PATH_KEY = re.compile(r"\$\{\s*paths\.([A-Za-z0-9_]+)\s*\}")
 
 @dataclass(frozen=True)
 class StageSpec:
-    """One stage of ``dvc.yaml``: its ``params`` keys and its ``deps``/``outs`` templates."""
+    """One stage of ``dvc.yaml``: its ``params`` keys and its ``deps``/``outs`` templates.
+
+    ``all_params`` is true for a stage that lists ``params.yaml`` itself (``- params.yaml:``,
+    no keys): DVC then hashes the whole file, and the stage sees every key.
+    """
 
     name: str
     params: tuple[str, ...]
     deps: tuple[str, ...]
     outs: tuple[str, ...]
+    all_params: bool = False
 
     @classmethod
     def load(cls, stage: str, dvc_yaml: Path = DVC_YAML) -> StageSpec:
@@ -54,11 +59,16 @@ class StageSpec:
         if stage not in stages:
             raise ValueError(f"{dvc_yaml}: no stage {stage!r}; it has {sorted(stages)}")
         block = stages[stage]
+        entries = block.get("params", [])
         return cls(
             name=stage,
-            params=tuple(_param_keys(block.get("params", []))),
+            params=tuple(_param_keys(entries)),
             deps=tuple(_entry_path(entry) for entry in block.get("deps", [])),
             outs=tuple(_entry_path(entry) for entry in block.get("outs", [])),
+            all_params=any(
+                isinstance(entry, Mapping) and "params.yaml" in entry and not entry["params.yaml"]
+                for entry in entries
+            ),
         )
 
     @property
@@ -193,7 +203,8 @@ def stage_view(
     ValueError
         When a listed key is not in `config`.
     """
-    view: dict[str, Any] = {key: config[key] for key in ALWAYS if key in config}
+    kept = config if spec.all_params else ALWAYS
+    view: dict[str, Any] = {key: config[key] for key in kept if key in config}
     view["paths"] = dict(paths)
     for key in spec.params:
         _put(view, key, _select(config, key, spec.name))

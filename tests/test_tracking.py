@@ -43,10 +43,10 @@ def test_a_stage_run_records_params_metrics_tags_and_artifacts(
     assert [a.path for a in client.list_artifacts(run.run_id)] == ["figure.txt"]
 
 
-def test_an_unusable_store_never_fails_the_stage(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("MLFLOW_TRACKING_URI", "sqlite:////proc/no/such/dir/mlflow.db")
+def test_an_unusable_store_never_fails_the_stage() -> None:
+    tracking = {"enabled": True, "uri": "sqlite:////proc/no/such/dir/mlflow.db", "experiment": "e"}
     ran = False
-    with stage_run("x", {}, {"enabled": True, "uri": "unused", "experiment": "e"}) as run:
+    with stage_run("x", {}, tracking) as run:
         run.log_metrics({"a": 1})
         ran = True
     assert ran and run.run_id is None

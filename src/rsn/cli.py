@@ -39,6 +39,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from rsn import guardian, schema, tracking
 from rsn.config import CONF_DIR
+from rsn.io import remove_stale_temporaries_below
 from rsn.stagespec import StageSpec, place_paths, stage_params, stage_view, staged_inputs
 
 StageFn = Callable[[DictConfig], dict[str, Any]]
@@ -88,9 +89,11 @@ def execute(
         resolved["paths"], spec, workspace=workspace, job_dir=job_dir
     ):
         _copy_input(source, copy)
+    root = tracking.store_root(workspace)
     resolved["tracking"] = {
         **resolved["tracking"],
-        "uri": tracking.store_uri(resolved["tracking"], tracking.store_root(workspace)),
+        "uri": tracking.store_uri(resolved["tracking"], root),
+        "local_uri": tracking.local_uri(resolved["tracking"], root),
     }
     view = stage_view(resolved, spec, paths)
     run_tags = {"rsn.jobs": str(view.get("jobs", "")), **(tags or {})}
@@ -205,6 +208,11 @@ def _hydra_main(spec: StageSpec, run: StageFn) -> None:
     if not any(arg.startswith("hydra.job.name=") for arg in sys.argv[1:]):
         # Logs and job folders are named after the stage, not after this module.
         sys.argv.append(f"hydra.job.name={spec.name}")
+    # Hydra's default job folders (outputs/, multirun/), under the repository wherever the
+    # stage is started from: from stages/ they would land in the source tree.
+    for key, folder in (("hydra.run.dir", "outputs"), ("hydra.sweep.dir", "multirun")):
+        if not any(arg.startswith(f"{key}=") for arg in sys.argv[1:]):
+            sys.argv.append(f"{key}={WORKSPACE / folder}/${{now:%Y-%m-%d}}/${{now:%H-%M-%S}}")
 
     @hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")
     def _entry(config: DictConfig) -> None:
@@ -219,6 +227,9 @@ def _hydra_main(spec: StageSpec, run: StageFn) -> None:
                 "hydra.job.num": str(hydra_cfg.job.num),
             }
         job_dir = Path(hydra_cfg.runtime.output_dir)
+        for folder in ("outputs", "multirun"):
+            # What killed (SIGKILL) Hydra jobs left half-written in their job folders.
+            remove_stale_temporaries_below(WORKSPACE / folder)
         try:
             execute(
                 spec,

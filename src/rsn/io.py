@@ -8,7 +8,8 @@ A run killed by SIGKILL cannot remove its temporary (``.NAME.tmp-PID-*``, 1.3 GB
 set). Each temporary is held under an exclusive ``flock`` by the process that writes it (the
 kernel drops the lock when that process dies, however it dies), so the next writer of the same
 output removes every sibling temporary whose lock is free and whose process is gone, and never a
-live run's.
+live run's. A Hydra job folder is never written twice, so a Hydra stage sweeps the job folders
+below it for such leftovers as it starts (:func:`remove_stale_temporaries_below`).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import fcntl
 import hashlib
 import json
 import os
+import re
 import shutil
 import tempfile
 from collections.abc import Iterator
@@ -105,6 +107,24 @@ def remove_stale_temporaries(final: str | os.PathLike) -> list[Path]:
             continue
         _remove(candidate)
         removed.append(candidate)
+    return removed
+
+
+# ``.NAME.tmp-PID-RANDOM``: what :func:`_temporary` creates.
+_TEMPORARY = re.compile(r"\..+\.tmp-(\d+-.*)")
+
+
+def remove_stale_temporaries_below(root: str | os.PathLike) -> list[Path]:
+    """Remove every temporary left by a dead writer anywhere below `root`; return them."""
+    removed = []
+    for folder, dirs, files in os.walk(root):
+        for name in [*dirs, *files]:
+            match = _TEMPORARY.fullmatch(name)
+            candidate = Path(folder) / name
+            if match and not _owner_alive(match.group(1)) and not _locked(candidate):
+                _remove(candidate)
+                removed.append(candidate)
+        dirs[:] = [name for name in dirs if not _TEMPORARY.fullmatch(name)]
     return removed
 
 

@@ -14,8 +14,11 @@ stages:
     params:
       - params.yaml:
     outs:
+      # persist: a failing check leaves the last token, so that every output of the pipeline
+      # is as it was; the token is the same for every valid configuration.
       - ${paths.params_check}:
           cache: false
+          persist: true
 
   download:
     cmd: python stages/download.py --params params.yaml
@@ -526,8 +529,10 @@ stages:
       - grasp.source
       - grasp.logs
     outs:
+      # persist: a bad log leaves the last summary (and grasp_analyse's outputs) in place.
       - ${paths.grasp_logs_check}:
           cache: false
+          persist: true
 
   grasp_analyse:
     cmd: python stages/grasp_analyse.py --params params.yaml

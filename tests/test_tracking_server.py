@@ -60,10 +60,9 @@ def test_a_relative_sqlite_uri_is_anchored_at_the_repository_wherever_the_stage_
 def test_a_closed_port_stops_the_stage_in_seconds_before_its_work(tmp_path: Path) -> None:
     tracking = {"enabled": True, "uri": f"http://127.0.0.1:{_free_port()}", "experiment": "e"}
     start = time.perf_counter()
-    local = {"local_uri": f"sqlite:///{tmp_path / 'm.db'}"}
     with (
         pytest.raises(TrackingUnreachable, match="tracking.unreachable=local"),
-        stage_run("s", {}, tracking | local),
+        stage_run("s", {}, tracking, fallback=f"sqlite:///{tmp_path / 'm.db'}"),
     ):
         pytest.fail("the stage's work started")
     assert time.perf_counter() - start < 10
@@ -152,9 +151,7 @@ def _server_runs(uri: str) -> list:
 @pytest.mark.slow
 def test_a_run_reaches_a_live_server(server: _Server, tmp_path: Path) -> None:
     tracking = {"enabled": True, "uri": server.uri, "experiment": "e"}
-    with stage_run(
-        "up", {"k": 1}, tracking | {"local_uri": f"sqlite:///{tmp_path / 'm.db'}"}
-    ) as run:
+    with stage_run("up", {"k": 1}, tracking, fallback=f"sqlite:///{tmp_path / 'm.db'}") as run:
         run.log_metrics({"score": 0.5})
     assert run.uri == server.uri and run.push_to is None
     (stored,) = _server_runs(server.uri)
@@ -167,14 +164,14 @@ def test_a_server_stopped_before_the_run_fails_fast_or_records_locally(
 ) -> None:
     server.stop()
     local = f"sqlite:///{tmp_path / 'local.db'}"
-    tracking = {"enabled": True, "uri": server.uri, "experiment": "e", "local_uri": local}
+    tracking = {"enabled": True, "uri": server.uri, "experiment": "e"}
     start = time.perf_counter()
-    with pytest.raises(TrackingUnreachable), stage_run("down", {}, tracking):
+    with pytest.raises(TrackingUnreachable), stage_run("down", {}, tracking, fallback=local):
         pytest.fail("the stage's work started")
     assert time.perf_counter() - start < 10
     with (
         caplog.at_level(logging.WARNING),
-        stage_run("down", {"k": 2}, tracking | {"unreachable": "local"}) as run,
+        stage_run("down", {"k": 2}, tracking | {"unreachable": "local"}, fallback=local) as run,
     ):
         run.log_metrics({"score": 0.7})
     assert run.uri == local and run.push_to == server.uri
@@ -191,10 +188,13 @@ def test_a_server_killed_during_the_run_costs_neither_the_stage_nor_the_run(
     server: _Server, tmp_path: Path, caplog: pytest.LogCaptureFixture
 ) -> None:
     local = f"sqlite:///{tmp_path / 'local.db'}"
-    tracking = {"enabled": True, "uri": server.uri, "experiment": "e", "local_uri": local}
+    tracking = {"enabled": True, "uri": server.uri, "experiment": "e"}
     figure = tmp_path / "figure.txt"
     figure.write_text("plot")
-    with caplog.at_level(logging.WARNING), stage_run("killed", {"k": 3}, tracking) as run:
+    with (
+        caplog.at_level(logging.WARNING),
+        stage_run("killed", {"k": 3}, tracking, fallback=local) as run,
+    ):
         time.sleep(3)  # the run is created on the server in the background meanwhile
         server.stop()
         run.log_metrics({"score": 0.9})

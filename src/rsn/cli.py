@@ -93,13 +93,15 @@ def execute(
     resolved["tracking"] = {
         **resolved["tracking"],
         "uri": tracking.store_uri(resolved["tracking"], root),
-        "local_uri": tracking.local_uri(resolved["tracking"], root),
     }
     view = stage_view(resolved, spec, paths)
     run_tags = {"rsn.jobs": str(view.get("jobs", "")), **(tags or {})}
     if job_dir is not None:
         run_tags["rsn.output_dir"] = str(job_dir)
-    with tracking.stage_run(spec.name, stage_params(view), view.tracking, run_tags) as tracker:
+    fallback = tracking.local_uri(resolved["tracking"], root)
+    with tracking.stage_run(
+        spec.name, stage_params(view), view.tracking, run_tags, fallback=fallback
+    ) as tracker:
         start = time.perf_counter()
         result = run(view)
         wall = time.perf_counter() - start

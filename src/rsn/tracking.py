@@ -350,6 +350,7 @@ def stage_run(
     params: Mapping[str, Any],
     tracking: Mapping[str, Any],
     tags: Mapping[str, str] | None = None,
+    fallback: str | None = None,
 ) -> Iterator[StageRun]:
     """Track the block as one MLflow run named after `stage`, with `params` as its params.
 
@@ -360,10 +361,20 @@ def stage_run(
     params : mapping
         The stage's own resolved params (what its ``dvc.yaml`` entry lists), logged flattened.
     tracking : mapping
-        ``{"enabled": bool, "uri": str, "experiment": str}`` (``conf/tracking/``); the
-        environment variable ``MLFLOW_TRACKING_URI`` overrides ``uri``.
+        ``{"enabled": bool, "uri": str, "experiment": str, "unreachable": "fail" | "local"}``
+        (``conf/tracking/``), with ``uri`` the store to use (:func:`store_uri`: the
+        environment's ``MLFLOW_TRACKING_URI`` already applied).
     tags : mapping, optional
         Extra tags (the Hydra trial, the DVC experiment).
+    fallback : str, optional
+        The embedded store (:func:`local_uri`) that takes the run when the server ``uri``
+        does not answer at the start (with ``unreachable = local``) or fails at the end.
+
+    Raises
+    ------
+    TrackingUnreachable
+        When ``uri`` is a server that does not answer within :data:`PROBE_S` and
+        ``unreachable`` is not ``local``: before the block runs.
 
     Notes
     -----
@@ -374,7 +385,7 @@ def stage_run(
     if not tracking.get("enabled", True):
         yield StageRun(None)
         return
-    uri, fallback = str(tracking["uri"]), tracking.get("local_uri")
+    uri = str(tracking["uri"])
     tags = {"dvc.stage": stage, **(tags or {})}
     problem = probe(uri)
     if problem is not None:

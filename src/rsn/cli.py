@@ -85,10 +85,10 @@ def execute(
     resolved = OmegaConf.to_container(config, resolve=True)
     schema.check(resolved, source)
     paths = place_paths(resolved["paths"], spec, workspace=workspace, job_dir=job_dir)
-    for source, copy in staged_inputs(
+    for original, copy in staged_inputs(
         resolved["paths"], spec, workspace=workspace, job_dir=job_dir
     ):
-        _copy_input(source, copy)
+        _copy_input(original, copy)
     root = tracking.store_root(workspace)
     resolved["tracking"] = {
         **resolved["tracking"],

@@ -6,7 +6,12 @@ from pathlib import Path
 
 import pytest
 
-from rsn.io import atomic_path, remove_stale_temporaries, write_json
+from rsn.io import (
+    atomic_path,
+    remove_stale_temporaries,
+    remove_stale_temporaries_below,
+    write_json,
+)
 
 
 def test_atomic_file_appears_only_on_success(tmp_path: Path) -> None:
@@ -95,3 +100,20 @@ def test_a_live_writers_temporary_is_never_removed(tmp_path: Path) -> None:
         writer.kill()
         writer.wait()
     assert remove_stale_temporaries(target) == [renamed]
+
+
+def test_leftovers_of_killed_hydra_jobs_are_removed_below_a_folder(tmp_path: Path) -> None:
+    """A job folder is never written twice: the next Hydra stage sweeps the whole tree."""
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True
+    ).stdout.strip()
+    job = tmp_path / "multirun/2026-01-01/10-00-00/0/data/augmented"
+    job.mkdir(parents=True)
+    leftover = job / f".segmentation.tmp-{dead}-abc123"
+    (leftover / "inner").mkdir(parents=True)
+    kept = job / "segmentation"
+    kept.mkdir()
+    with atomic_path(job / "live.json") as live:
+        live.write_text("{}")
+        assert remove_stale_temporaries_below(tmp_path) == [leftover]
+        assert live.exists() and kept.exists()

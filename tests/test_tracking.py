@@ -11,7 +11,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from rsn.tracking import flatten, numeric_leaves, stage_run, store_root, store_uri
+from rsn.tracking import flatten, git_commit, numeric_leaves, stage_run, store_root, store_uri
 
 
 def test_flatten_and_numeric_leaves() -> None:
@@ -171,3 +171,11 @@ def test_an_interrupted_stage_is_killed_and_a_dead_ones_run_is_closed_on_the_nex
         pass
     assert client.get_run(orphan).info.status == "KILLED"
     assert client.get_run(alive).info.status == "RUNNING"
+
+
+def test_a_dvc_experiments_runs_carry_its_baseline_commit_not_dirty(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A queued experiment's tree holds its own changes; DVC names the commit it builds on."""
+    monkeypatch.setenv("DVC_EXP_BASELINE_REV", "0123abcd" * 5)
+    assert git_commit() == "0123abcd" * 5

@@ -19,6 +19,7 @@ reads a key its ``dvc.yaml`` entry does not list. Slow (a smoke ``dvc repro`` an
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import subprocess
 import sys
@@ -145,7 +146,9 @@ def test_a_multirun_of_every_stage_leaves_the_workspace_unchanged(smoke_workspac
         ]
         assert len(swept) == len(WORKERS), f"{stage}: {len(swept)} multirun runs recorded"
         assert {run.info.status for run in swept} == {"FINISHED"}
-        listed = {key.split(".")[0] for key in StageSpec.load(stage, work / "dvc.yaml").params}
+        spec = StageSpec.load(stage, work / "dvc.yaml")
+        # check_params hashes the whole params.yaml: its run logs every section.
+        listed = set(params) if spec.all_params else {key.split(".")[0] for key in spec.params}
         for run in swept:
             assert {key.split(".")[0] for key in run.data.params} <= listed, stage
     # Last, so that every other check has run: a wall-clock number in an output shows up here.
@@ -153,15 +156,17 @@ def test_a_multirun_of_every_stage_leaves_the_workspace_unchanged(smoke_workspac
 
 
 def test_the_worker_count_is_no_hashed_param(smoke_workspace) -> None:
+    """Only check_params (which hashes the whole file, to check every edit) sees ``jobs=1``;
+    its token is the same for every valid configuration, so no other stage would rerun."""
     work, env = smoke_workspace
     params = (work / "params.yaml").read_text()
     try:
         (work / "params.yaml").write_text(params.replace("\njobs: 2\n", "\njobs: 1\n"))
         assert "\njobs: 1\n" in (work / "params.yaml").read_text()
         status = subprocess.run(
-            ["dvc", "status", "--quiet"], cwd=work, env=env, capture_output=True, text=True
+            ["dvc", "status", "--json"], cwd=work, env=env, capture_output=True, text=True
         )
-        assert status.returncode == 0, status.stdout
+        assert list(json.loads(status.stdout)) == ["check_params"], status.stdout
     finally:
         (work / "params.yaml").write_text(params)
 
@@ -179,7 +184,8 @@ def test_a_queued_experiments_runs_land_in_the_main_checkouts_store(smoke_worksp
     runs = client.search_runs(
         [experiment.experiment_id], filter_string="tags.`dvc.exp_name` = 'timeout4'"
     )
-    assert [run.info.run_name for run in runs] == ["download"]
+    # check_params first (the params changed), then the one stage that reads the changed key.
+    assert sorted(run.info.run_name for run in runs) == ["check_params", "download"]
     assert runs[0].info.status == "FINISHED"
     params = runs[0].data.params
     assert params["dataset.timeout_s"] == "4" and all(k.startswith("dataset.") for k in params)

@@ -14,8 +14,10 @@ this module is its wrapper. It runs the stage two ways:
     every output, data and reports, under its job folder (:func:`rsn.stagespec.place_paths`),
     so no sweep ever touches what DVC tracks.
 
-Either way the stage sees only its own config (:func:`rsn.stagespec.stage_view`: the keys its
-``dvc.yaml`` ``params:`` list names, plus ``paths``, ``tracking`` and ``jobs``), runs as one
+Either way the whole configuration is checked against its schema first (:mod:`rsn.schema`),
+before any file is touched, and the stage sees only its own config
+(:func:`rsn.stagespec.stage_view`: the keys its ``dvc.yaml`` ``params:`` list names, plus
+``paths``, ``tracking`` and ``jobs``), runs as one
 MLflow run (:mod:`rsn.tracking`) holding those params, its metrics and its artifacts, and takes
 its worker processes down with it (:mod:`rsn.guardian`). Bad input (a ``ValueError``) is one
 line on stderr, never a traceback.
@@ -35,8 +37,9 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from rsn import guardian, tracking
+from rsn import guardian, schema, tracking
 from rsn.config import CONF_DIR
+from rsn.io import remove_stale_temporaries_below
 from rsn.stagespec import StageSpec, place_paths, stage_params, stage_view, staged_inputs
 
 StageFn = Callable[[DictConfig], dict[str, Any]]
@@ -53,6 +56,7 @@ def execute(
     workspace: Path,
     job_dir: Path | None = None,
     tags: dict[str, str] | None = None,
+    source: str = "params.yaml",
 ) -> dict[str, Any]:
     """Run `run` on the view of `config` for stage `spec`, as one MLflow run; return its result.
 
@@ -70,22 +74,34 @@ def execute(
         The Hydra job folder that receives every output; ``None`` writes the workspace.
     tags : dict, keyword-only
         Extra MLflow tags (the Hydra trial).
+    source : str, keyword-only
+        What `config` came from, for the error lines.
+
+    Raises
+    ------
+    ValueError
+        When `config` breaks the schema (:func:`rsn.schema.check`), before anything is written.
     """
     resolved = OmegaConf.to_container(config, resolve=True)
+    schema.check(resolved, source)
     paths = place_paths(resolved["paths"], spec, workspace=workspace, job_dir=job_dir)
-    for source, copy in staged_inputs(
+    for original, copy in staged_inputs(
         resolved["paths"], spec, workspace=workspace, job_dir=job_dir
     ):
-        _copy_input(source, copy)
+        _copy_input(original, copy)
+    root = tracking.store_root(workspace)
     resolved["tracking"] = {
         **resolved["tracking"],
-        "uri": tracking.store_uri(resolved["tracking"], tracking.store_root(workspace)),
+        "uri": tracking.store_uri(resolved["tracking"], root),
     }
     view = stage_view(resolved, spec, paths)
     run_tags = {"rsn.jobs": str(view.get("jobs", "")), **(tags or {})}
     if job_dir is not None:
         run_tags["rsn.output_dir"] = str(job_dir)
-    with tracking.stage_run(spec.name, stage_params(view), view.tracking, run_tags) as tracker:
+    fallback = tracking.local_uri(resolved["tracking"], root)
+    with tracking.stage_run(
+        spec.name, stage_params(view), view.tracking, run_tags, fallback=fallback
+    ) as tracker:
         start = time.perf_counter()
         result = run(view)
         wall = time.perf_counter() - start
@@ -174,7 +190,7 @@ def stage_main(stage: str, run: StageFn) -> None:
     if argv[:1] == ["--params"]:
         try:
             config = params_config(argv[1:])
-            execute(spec, run, config, workspace=Path.cwd(), tags=_dvc_tags())
+            execute(spec, run, config, workspace=Path.cwd(), tags=_dvc_tags(), source=argv[1])
         except ValueError as error:
             raise SystemExit(f"{stage}: error: {error}") from None
         return
@@ -194,6 +210,11 @@ def _hydra_main(spec: StageSpec, run: StageFn) -> None:
     if not any(arg.startswith("hydra.job.name=") for arg in sys.argv[1:]):
         # Logs and job folders are named after the stage, not after this module.
         sys.argv.append(f"hydra.job.name={spec.name}")
+    # Hydra's default job folders (outputs/, multirun/), under the repository wherever the
+    # stage is started from: from stages/ they would land in the source tree.
+    for key, folder in (("hydra.run.dir", "outputs"), ("hydra.sweep.dir", "multirun")):
+        if not any(arg.startswith(f"{key}=") for arg in sys.argv[1:]):
+            sys.argv.append(f"{key}={WORKSPACE / folder}/${{now:%Y-%m-%d}}/${{now:%H-%M-%S}}")
 
     @hydra.main(config_path=str(CONF_DIR), config_name="config", version_base="1.3")
     def _entry(config: DictConfig) -> None:
@@ -208,8 +229,19 @@ def _hydra_main(spec: StageSpec, run: StageFn) -> None:
                 "hydra.job.num": str(hydra_cfg.job.num),
             }
         job_dir = Path(hydra_cfg.runtime.output_dir)
+        for folder in ("outputs", "multirun"):
+            # What killed (SIGKILL) Hydra jobs left half-written in their job folders.
+            remove_stale_temporaries_below(WORKSPACE / folder)
         try:
-            execute(spec, run, config, workspace=WORKSPACE, job_dir=job_dir, tags=tags)
+            execute(
+                spec,
+                run,
+                config,
+                workspace=WORKSPACE,
+                job_dir=job_dir,
+                tags=tags,
+                source="conf/ with overrides " + repr(" ".join(hydra_cfg.overrides.task)),
+            )
         except ValueError as error:
             if label is None:  # a single run: the one line, as in --params mode
                 raise SystemExit(f"{spec.name}: error: {error}") from None

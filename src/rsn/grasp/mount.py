@@ -64,7 +64,8 @@ class Spring:
 
 @dataclass(frozen=True)
 class Mount:
-    """The disc's four springs and the arm's force limit (:meth:`from_params`)."""
+    """The disc's four springs (:meth:`from_params`); the arm's force limit is the wrist's
+    (:class:`rsn.grasp.rig.EndEffector`)."""
 
     axial: Spring
     lateral: Spring
@@ -73,7 +74,6 @@ class Mount:
     half_thickness: float
     weight: float
     sensor_radius: float
-    yield_offset: float
 
     @classmethod
     def from_params(cls, params) -> Mount:
@@ -95,8 +95,6 @@ class Mount:
             half_thickness=p.disc_thickness / 2,
             weight=mass * GRAVITY,
             sensor_radius=p.sensor_radius,
-            # The axial deflection at which the arm yields.
-            yield_offset=p.wrist_max_force / axial.static_stiffness,
         )
 
     def solve(
@@ -129,9 +127,6 @@ class Mount:
         centre, frame, velocity, spin = disc
         axis = tuple(rotation[:, 2].tolist())
         anchor = add(tuple(position.tolist()), scale(axis, self.half_thickness))
-        excess = dot(axis, sub(centre, anchor)) - self.yield_offset
-        if excess > 0:  # the arm yields beyond its force limit
-            anchor = add(anchor, scale(axis, excess))
         offset = sub(centre, anchor)
         turn = rotation_vector((rotation.T @ np.array(frame)).tolist())
         spring_turn = tuple((rotation @ np.array(turn)).tolist())

@@ -7,8 +7,9 @@ between its back face and the wrist, at ``(+r, 0)`` (up), ``(-r, 0)`` (down), ``
 (``sensor_stiffness``, N/m; a force-sensing resistor under a puck travels a few tenths of a
 millimetre at a newton), so the disc rides on the wrist with an axial stiffness ``4 k`` and a
 tilt stiffness ``2 k r**2``. A stiff lateral and torsional spring stands for the mount's guide.
-The wrist itself is commanded kinematically; it is compliant only in that it yields beyond
-``wrist_max_force`` of axial load (the arm's force limit).
+The wrist itself is commanded kinematically; it is compliant only in that it gives way
+beyond ``wrist_max_force`` of axial load, statically and dynamically (the arm's force limit,
+:class:`rsn.grasp.mount.Mount`).
 
 What a sensor reads is its spring's force: ``raw = gain * (preload + k * compression) +
 noise``, with a fixed per-sensor gain spread (the placement imbalance the paper's calibration
@@ -187,6 +188,9 @@ class EndEffector:
         self.magnet = Magnet(client, self.body, params.magnet, self.steel, self._areas)
         self.magnet_on = False
         self._springs = Mount.from_params(params)
+        self._axial = 4 * params.sensor_stiffness
+        # How far the force-limited arm has given way along the axis (m, module doc).
+        self.give = 0.0
 
     # -- state -------------------------------------------------------------------------------
     def actual_face(self) -> tuple[np.ndarray, np.ndarray]:
@@ -235,7 +239,7 @@ class EndEffector:
         )
         velocity, spin = pb.getBaseVelocity(self.body, physicsClientId=self.client)
         disc = (centre, matrix_rows(orientation), velocity, spin)
-        wrist = (self.position, self.rotation)
+        wrist = (self.position + self.rotation[:, 2] * self.give, self.rotation)
         force, torque, self._loads = self._springs.solve(wrist, disc, known)
         pb.applyExternalForce(self.body, -1, force, centre, pb.WORLD_FRAME, self.client)
         pb.applyExternalTorque(self.body, -1, torque, pb.WORLD_FRAME, self.client)
@@ -313,6 +317,8 @@ class EndEffector:
             self.magnet.carry()
             pb.stepSimulation(physicsClientId=self.client)
             loads = self._loads
+            pressed = loads[0] + loads[1] + loads[2] + loads[3]
+            self.give = max(0.0, self.give + (pressed - self.params.wrist_max_force) / self._axial)
             up, down = up + loads[0], down + loads[1]
             left, right = left + loads[2], right + loads[3]
         self.time += steps * self.params.time_step

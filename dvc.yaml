@@ -606,6 +606,7 @@ stages:
       - grasp.logs
       - grasp.analysis
       - grasp.bench.goal_max_tilt_deg
+      - grasp.rig.wrist_max_force
       - report.paper.grasping
     outs:
       - ${paths.grasp_metrics}:

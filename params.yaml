@@ -230,6 +230,7 @@ grasp:
     lateral_stiffness: 20000.0
     face_friction: 0.5
     wrist_max_force: 6.0
+    wrist_give_speed: 0.05
     face_rings: 3
     magnet:
       holding_force: 25.0
@@ -377,6 +378,7 @@ grasp:
     accel_mm_s2: 200
     slow_mm: 6
     slow_mm_s: 6
+    olg_approach: guarded
     press_mm: 3
     overtravel_mm: 12
     contact_threshold: 0.05

@@ -64,8 +64,11 @@ rig:
   lateral_stiffness: 20000.0
   # Dry steel on steel: the magnet face's friction on what it touches.
   face_friction: 0.5
-  # The arm yields beyond this axial load (N).
+  # The arm's force limit (N): beyond this summed axial load the wrist gives way along its
+  # axis at the guard rate (rsn.grasp.rig; the paper names no arm: an assumption). .inf: none.
   wrist_max_force: 6.0
+  # How fast the arm gives way beyond it (m/s): twice the approach speed, so it keeps pace.
+  wrist_give_speed: 0.05
   # Face elements of the magnet (rings of 6k points around a centre point).
   face_rings: 3
   magnet:
@@ -212,7 +215,11 @@ control:
   accel_mm_s2: 200
   slow_mm: 6
   slow_mm_s: 6
-  # OLG: go this far past the estimated surface (the arm's force limit bounds the press).
+  # OLG's approach (rsn.grasp.protocol): guarded = RG's guarded approach and press without
+  # the orientation servo (the paper: RG "additionally used force sensors to correct the
+  # orientation"); drive = travel press_mm past the estimated surface at approach_mm_s, the
+  # press bounded only by the arm's force limit (rig.wrist_max_force).
+  olg_approach: guarded
   press_mm: 3
   # RG: give up looking for contact this far past the estimated surface.
   overtravel_mm: 12

@@ -52,6 +52,14 @@ def _write_traces(folder: Path) -> None:
     # The rig's trial table: odd scenes are standing piles (the traces call every pile flat).
     table = pd.DataFrame({"trial": [stem for stem, _ in trials]})
     table["true_pose"] = ["standing" if int(t.split("_")[3]) % 2 else "flat" for t in table.trial]
+    # Every press at 2 N but OLG's on scene 0 of each type, at 7 N (over the 6 N limit).
+    table["study"], table["protocol"] = (
+        table.trial.str.split("_").str[0],
+        table.trial.str.split("_").str[1],
+    )
+    table["press_load_n"] = [
+        7.0 if t.split("_")[1] == "olg" and int(t.split("_")[3]) == 0 else 2.0 for t in table.trial
+    ]
     table.to_csv(folder.parent / "trials.csv", index=False)
 
 
@@ -118,6 +126,9 @@ def test_metrics_figures_and_claims(stage_config, compose_config, rig_output):
     assert powered["misalignment_deg"]["olg"]["median"] == 5.0
     assert set(powered["misalignment_deg"]["rg"]["per_pose"]) == {"flat", "standing"}
     assert powered["misalignment_deg"]["rg"]["per_pose"]["standing"]["n"] == 15
+    loads = metrics["press_load_n"]
+    assert loads["olg"] == {"n": 30, "median": 2.0, "p90": 7.0, "max": 7.0, "over_limit": 5 / 30}
+    assert loads["rg"]["over_limit"] == 0.0 and loads["rg"]["max"] == 2.0
     assert metrics["sensing"]["tilt_error_median_deg"] == pytest.approx(1.0)
     assert metrics["sensing"]["tilt_correlation"] == pytest.approx(1.0)
     curve = metrics["sensitivity"]

@@ -30,23 +30,25 @@ def _move(effector, goal, seconds):
     return effector.follow(lambda s: (start + s * (goal - start), VERTICAL), reads)
 
 
-def test_a_press_past_the_surface_is_held_at_the_arm_limit(bench):
+@pytest.mark.parametrize("speed_key", ["slow_mm_s", "approach_mm_s"])
+def test_a_press_past_the_surface_is_held_at_the_arm_limit(bench, speed_key):
     params, effector, control = bench
-    # OLG's approach: at approach_mm_s to press_mm past the surface (the tray, z = 0), then 5 mm
-    # further, far past what the limit allows the springs to carry.
-    speed = control["approach_mm_s"] / 1000
-    goal = np.array([0.0, 0.0, -(control["press_mm"] + 5) / 1000])
+    # Down onto the tray (z = 0) at the guarded press's or the drive's speed, to 8 mm past it:
+    # far past what the limit lets the springs carry (6 N is 0.375 mm on 16 N/mm).
+    speed = control[speed_key] / 1000
+    goal = np.array([0.0, 0.0, -0.008])
     reads = _move(effector, goal, (0.02 - goal[2]) / speed)
     held = effector.follow(lambda s: (goal, VERTICAL), int(0.3 * params.guard_hz))
     peak = max(float(load.sum()) for _, load in reads + held)
-    # The stated margin: one guard read's advance at the approach speed through the mount's
-    # axial stiffness (the arm reacts within the read) and 1 N for the disc's impact.
-    margin = speed / params.guard_hz * 4 * params.sensor_stiffness + 1.0
-    assert peak <= params.wrist_max_force + margin
-    assert peak > params.wrist_max_force - 0.5  # it did press up to the limit
+    # The stated margin: the arm learns of the limit at the end of a read, so one read's
+    # advance through the mount's axial stiffness, plus the mount's damping at that speed.
+    axial = 4 * params.sensor_stiffness
+    damping = 2 * params.mount_damping * np.sqrt(axial * params.disc_mass)
+    margin = speed / params.guard_hz * axial + damping * speed
+    assert params.wrist_max_force - 0.5 < peak <= params.wrist_max_force + margin
     final = np.mean([load.sum() for _, load in held[-12:]])
-    assert params.wrist_max_force - 1.5 <= final <= params.wrist_max_force + 0.5
-    assert effector.give > 0.004  # the arm gave way by most of the 8 mm asked past the surface
+    assert final == pytest.approx(params.wrist_max_force, abs=0.1)
+    assert effector.give == pytest.approx(0.008 - params.wrist_max_force / axial, abs=3e-4)
 
 
 def test_free_motion_is_not_limited(bench):

@@ -194,7 +194,8 @@ def test_arg_branches_from_rgs_run_which_it_leaves_unchanged(rig_grasp, rig_cali
     )
     ((alone, _),) = run_scene(spec, ["rg"], rig_grasp, 1, calibration, gains, 0.0075)
     assert rg.equals(alone)
-    shared = ~arg["phase"].isin(["shed", "transfer", "release"])
+    # ARG's run before it first sheds, transfers or releases (a regrasp moves again later).
+    shared = arg["phase"].isin(["shed", "transfer", "release"]).cumsum() == 0
     lifted = rg.loc[~rg["phase"].isin(["transfer", "release"])]
     columns = ["time_s", "phase", "raw_up", "f_up", "theta_deg"]
     # Up to the top of the lift arg is RG's run (only the last, partial sample may differ).

@@ -24,14 +24,17 @@ def test_a_scene_is_deterministic_and_each_protocol_starts_from_the_same_state(
 
 
 @pytest.mark.parametrize(
-    "name, about", [("retractor", "long"), ("hemostat", "across"), ("scissors", "long")]
+    "name, about", [("retractor", "long"), ("hemostat", "across"), ("scissors", "across")]
 )
-def test_positive_control_rg_aligns_a_face_tilted_15_degrees_and_picks_where_olg_fails(
+def test_positive_control_rg_aligns_a_face_tilted_20_degrees_and_picks_where_olg_fails(
     rig_grasp, rig_calibration, name, about
 ):
-    # The cases of the control (4 types x 2 tilt axes) where OLG fails; RG picks all eight.
+    # Of the control's ten cases at 20 degrees (5 types x 2 tilt axes) OLG fails five; RG
+    # picks all ten. OLG presses as RG does, so its face meets the steel at the tilt less the
+    # mount's seating: about 2 degrees at the guarded press (~2 N at the rim on 0.51 N m/rad).
     gains, calibration = rig_calibration
-    olg = control_trial("olg", name, rig_grasp, calibration, gains, tilt_deg=15, about=about)
-    rg = control_trial("rg", name, rig_grasp, calibration, gains, tilt_deg=15, about=about)
+    olg = control_trial("olg", name, rig_grasp, calibration, gains, tilt_deg=20, about=about)
+    rg = control_trial("rg", name, rig_grasp, calibration, gains, tilt_deg=20, about=about)
     assert rg["misalignment_deg"] <= 3.0 and rg["n_picked"] == 1 and rg["corrections"] >= 1
     assert olg["n_picked"] == 0 and olg["failure"] in FAILURES
+    assert 16.0 <= olg["misalignment_deg"] <= 19.0 and olg["corrections"] == 0

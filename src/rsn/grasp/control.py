@@ -107,7 +107,9 @@ def _min_jerk(s: float) -> float:
 
 
 def travel(effector: EndEffector, log: Logger, phase: str, position, rotation, seconds) -> None:
-    """Minimum-jerk wrist motion to a pose (position linear, frame by slerp)."""
+    """Minimum-jerk wrist motion to a pose (position linear, frame by slerp), from where the
+    wrist is."""
+    effector.rebase()
     start, start_rotation = effector.position.copy(), effector.rotation.copy()
     position = np.asarray(position, dtype=float)
     reads = max(1, int(np.ceil(seconds * effector.params.guard_hz)))
@@ -123,6 +125,7 @@ def travel(effector: EndEffector, log: Logger, phase: str, position, rotation, s
 def hold(effector: EndEffector, log: Logger, phase: str, seconds: float) -> np.ndarray:
     """Hold the wrist still; returns the mean loads ``(4,)`` of the last read."""
     reads = max(1, int(round(seconds * effector.params.guard_hz)))
+    effector.rebase()
     position, rotation = effector.position.copy(), effector.rotation.copy()
     reads_ = effector.follow(lambda s: (position, rotation), reads)
     log.add(phase, reads_)
@@ -182,7 +185,7 @@ def centre_of_pressure(effector: EndEffector, loads: np.ndarray) -> np.ndarray:
     radius = np.linalg.norm(xy)
     if radius > p.disc_radius:
         xy = xy * p.disc_radius / radius
-    return effector.position + effector.rotation[:, :2] @ xy
+    return effector.wrist_position + effector.rotation[:, :2] @ xy
 
 
 def servo_flush(effector, log, calibration, gains: Gains) -> int:

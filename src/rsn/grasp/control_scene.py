@@ -1,4 +1,4 @@
-"""The positive control: one instrument flat on the bare tray, approached 15 degrees off.
+"""The positive control: one instrument flat on the bare tray, approached some degrees off.
 
 A scene whose approach is deliberately tilted from the instrument's face by `tilt_deg` (about
 its long axis, or across it), everything else ideal: RG's force loop must end aligned and

@@ -22,7 +22,9 @@ Outputs, ``paths.grasp_metrics`` (headline-sized)::
      OLG's added error at the paper's OLG rate (rsn.grasp.comparison.dose_response) or None,
      "sensing": sensing_errors headline or None, "normal_error_deg": {true pose: {"n",
      "optical", "approach": {"median", "p90"}}} of the powered study's approaches (sim only,
-     from the trial table) or None, "source", "paper", "figure8_trial", ...}
+     from the trial table) or None, "press_load_n": {protocol: {"n", "median", "p90",
+     "max", "over_limit"}} of the powered study's presses against the arm's force limit
+     ``grasp.rig.wrist_max_force`` (sim only) or None, "source", "paper", "figure8_trial", ...}
 
 ``paths.grasp_reports/details.json`` (per batch, per type, per surface),
 ``paths.grasp_reports/per_instrument.csv`` (Figure 13's data) and the figures in
@@ -114,8 +116,10 @@ def run(cfg: DictConfig) -> dict:
         paper=dict(cfg.report.paper.grasping.success_rate),
     )
     metrics.update(_sigma(Path(cfg.paths.grasp_sigma)))
-    metrics["normal_error_deg"] = (
-        _normal_errors(trials_path) if cfg.grasp.source == "sim" and trials_path.is_file() else None
+    simulated = cfg.grasp.source == "sim" and trials_path.is_file()
+    metrics["normal_error_deg"] = _normal_errors(trials_path) if simulated else None
+    metrics["press_load_n"] = (
+        _press_loads(trials_path, limit=float(cfg.grasp.rig.wrist_max_force)) if simulated else None
     )
     per_instrument = per_instrument_table(
         outcomes[outcomes["study"] != "sensitivity"], confidence=confidence
@@ -192,6 +196,26 @@ def _normal_errors(trials_path: Path) -> dict | None:
                 "median": float(np.median(values)),
                 "p90": float(np.percentile(values, 90)),
             }
+    return out
+
+
+def _press_loads(trials_path: Path, *, limit: float) -> dict | None:
+    # Each powered trial's largest guard-read summed axial load from the approach to the end of
+    # the grasp, per protocol: does the arm keep its force limit? ``over_limit``: the share
+    # above it. None for a table without the column.
+    trials = pd.read_csv(trials_path)
+    if "press_load_n" not in trials.columns:
+        return None
+    out = {}
+    for protocol, rows in trials[trials["study"] == "powered"].groupby("protocol", sort=True):
+        loads = rows["press_load_n"].to_numpy(float)
+        out[protocol] = {
+            "n": len(loads),
+            "median": float(np.median(loads)),
+            "p90": float(np.percentile(loads, 90)),
+            "max": float(loads.max()),
+            "over_limit": float(np.mean(loads > limit)),
+        }
     return out
 
 

@@ -7,9 +7,13 @@ A scene (paper, "Reactive Grasping Protocol" and experiment):
    saved, and every protocol starts from it.
 2. The depth camera sees the target pile and :func:`rsn.grasp.camera.plan_approach` gives the
    aim and approach frame, with the same hand-eye (and added) error for every protocol.
-3. ``move`` to ``standoff_mm`` off the aim along the axis. OLG approaches ``press_mm`` past the
-   estimated surface and grasps. RG runs the reactive loop (:mod:`rsn.grasp.control`) and
-   grasps at its final contact.
+3. ``move`` to ``standoff_mm`` off the aim along the axis. RG runs the reactive loop
+   (:mod:`rsn.grasp.control`: guarded approach, press, orientation servo) and grasps at its
+   final contact. OLG under ``control.olg_approach: guarded`` runs the same approach and press
+   without the servo ("the RG protocol additionally used force sensors to correct the
+   orientation", paper, experiment), so both press alike; under ``drive`` it travels
+   ``press_mm`` past the estimated surface at ``approach_mm_s`` and grasps (the press then
+   bounded only by the arm's force limit, :mod:`rsn.grasp.rig`).
 4. ``grasp`` (magnet on), ``lift``, ``transfer`` above the pad, ``release`` (magnet off): the
    instruments on the pad are the outcome (success: at least one; false alarm: more).
 
@@ -238,6 +242,7 @@ def _record(log, truth, outcome, picked, duration):
         **per_trial,
         "picked": ";".join(picked),
         "corrections": outcome["corrections"],
+        "press_load_n": outcome["press_load_n"],
         "contact": outcome["contact"],
         "duration_s": duration,
         **{key: outcome[key] for key in ADAPTIVE_KEYS},
@@ -278,10 +283,10 @@ def pick(effector, protocol, calibration, grasp, approach, client, target, log=N
 
     Returns ``misalignment_deg`` (face to the target's face at switch-on), ``failure`` (the
     first stage that failed, :data:`FAILURES`, for a trial that picks nothing),
-    ``corrections``, ``contact`` and the adaptive controller's :data:`ADAPTIVE_KEYS` (None,
-    and ``n_sheds`` 0, ``current`` 1 and ``regrasps`` 0, under olg and rg; after an arg
-    regrasp the outcome is the regrasp's). Under ``arg`` the target's type is
-    ``log.fields["instrument"]`` when the log has one (:mod:`rsn.grasp.adaptive`).
+    ``corrections``, ``contact``, ``press_load_n`` and the adaptive controller's
+    :data:`ADAPTIVE_KEYS` (None, and ``n_sheds`` 0, ``current`` 1 and ``regrasps`` 0, under
+    olg and rg; after an arg regrasp the outcome is the regrasp's). Under ``arg`` the target's
+    type is ``log.fields["instrument"]`` when the log has one (:mod:`rsn.grasp.adaptive`).
     """
     log = Logger(effector, calibration, {"protocol": protocol}) if log is None else log
     lifted = approach_and_lift(
@@ -294,7 +299,9 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
     """Steps 3-4 up to the top of the lift (module doc): approach, switch on, lift.
 
     Returns what :func:`finish` needs: ``misalignment_deg``, ``corrections``, ``contact``,
-    ``under``, ``moved``, ``held_early``, ``held_top`` and ``lift`` (the wrist's top, (3,)).
+    ``press_load_n`` (the largest guard read's summed axial load from the approach to the end
+    of the grasp, N), ``under``, ``moved``, ``held_early``, ``held_top`` and ``lift`` (the
+    wrist's top, (3,)).
     """
     control = grasp["control"]
     gains = Gains.from_config(control)
@@ -306,8 +313,9 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
         effector, log, "move", np.array([*start[:2], start[2] + 0.05]), rotation, control["move_s"]
     )
     travel(effector, log, "move", start, rotation, control["move_s"] / 2)
+    effector.peak_load = 0.0  # the press's load, from the approach to the end of the grasp
     corrections, contact = 0, True
-    if protocol == "olg":
+    if protocol == "olg" and control["olg_approach"] == "drive":
         depth = standoff + control["press_mm"] / 1000
         travel(
             effector,
@@ -330,7 +338,8 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
         )
         if contact:
             press(effector, log, calibration, gains, limit=0.004)
-            corrections = servo_flush(effector, log, calibration, gains)
+            if protocol != "olg":  # a guarded OLG: RG's approach and press, no correction
+                corrections = servo_flush(effector, log, calibration, gains)
     face, disc = effector.actual_face()
     faced = effector.face_contact()
     under = bool(np.any((faced.bodies == target) & (faced.gaps < effector.params.magnet.reach)))
@@ -348,6 +357,8 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
     )
     effector.magnet_on = True
     hold(effector, log, "grasp", 0.2)
+    press_load = effector.peak_load
+    effector.rebase()
     lift = effector.position + np.array([0.0, 0.0, control["lift_mm"] / 1000])
     # Back out along the face axis first (out of a standing group), then up.
     early = effector.position + effector.rotation[:, 2] * 0.015
@@ -359,6 +370,7 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
         "misalignment_deg": misalignment,
         "corrections": corrections,
         "contact": contact,
+        "press_load_n": press_load,
         "under": under,
         "moved": moved,
         "held_early": held_early,
@@ -399,5 +411,6 @@ def finish(effector, protocol, calibration, grasp, approach, client, target, log
         "failure": failure,
         "corrections": lifted["corrections"],
         "contact": lifted["contact"],
+        "press_load_n": lifted["press_load_n"],
         **adaptive,
     }

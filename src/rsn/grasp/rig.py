@@ -7,9 +7,13 @@ between its back face and the wrist, at ``(+r, 0)`` (up), ``(-r, 0)`` (down), ``
 (``sensor_stiffness``, N/m; a force-sensing resistor under a puck travels a few tenths of a
 millimetre at a newton), so the disc rides on the wrist with an axial stiffness ``4 k`` and a
 tilt stiffness ``2 k r**2``. A stiff lateral and torsional spring stands for the mount's guide.
-The wrist itself is commanded kinematically; it is compliant only in that it gives way
-beyond ``wrist_max_force`` of axial load, statically and dynamically (the arm's force limit,
-:class:`rsn.grasp.mount.Mount`).
+The wrist itself is commanded kinematically (``position``, ``rotation``); it is compliant only
+in that the arm keeps its force limit. At every guard read whose mean summed sensor load
+exceeds ``wrist_max_force`` the wrist gives way along its axis by the excess over the mount's
+axial stiffness (at most ``wrist_give_speed``) and, while at the limit, does not advance along
+its axis (an integral admittance with a guarded stop); it comes back as the load falls.
+``wrist_position`` is where the wrist is; :meth:`EndEffector.rebase` makes that the command.
+``peak_load`` keeps the largest read's load since it was last reset.
 
 What a sensor reads is its spring's force: ``raw = gain * (preload + k * compression) +
 noise``, with a fixed per-sensor gain spread (the placement imbalance the paper's calibration
@@ -69,6 +73,7 @@ class RigParams:
     lateral_stiffness: float
     face_friction: float
     wrist_max_force: float
+    wrist_give_speed: float
     face_rings: int
     magnet: MagnetParams = field(repr=False)
 
@@ -191,8 +196,27 @@ class EndEffector:
         self._axial = 4 * params.sensor_stiffness
         # How far the force-limited arm has given way along the axis (m, module doc).
         self.give = 0.0
+        # The largest guard read's mean summed axial load so far (N), the read under way, and
+        # whether the last read was at the limit.
+        self.peak_load = 0.0
+        self._pressed, self._pressed_steps = 0.0, 0
+        self._limited = False
 
     # -- state -------------------------------------------------------------------------------
+    @property
+    def wrist_position(self) -> np.ndarray:
+        """Where the wrist is ``(3,)``: the commanded `position`, backed off along the axis by
+        what the force-limited arm has given way (``give``, m)."""
+        return self.position + self.rotation[:, 2] * self.give
+
+    def rebase(self) -> None:
+        """Take where the wrist is as its command: fold ``give`` into `position` (no motion).
+
+        A motion planned from here (:func:`rsn.grasp.control.travel`, ``hold``) then starts
+        where the arm stopped, not where it was told to go.
+        """
+        self.position, self.give = self.wrist_position, 0.0
+
     def actual_face(self) -> tuple[np.ndarray, np.ndarray]:
         """The disc's face-centre position ``(3,)`` and frame ``(3, 3)`` now."""
         centre, orientation = pb.getBasePositionAndOrientation(
@@ -239,7 +263,7 @@ class EndEffector:
         )
         velocity, spin = pb.getBaseVelocity(self.body, physicsClientId=self.client)
         disc = (centre, matrix_rows(orientation), velocity, spin)
-        wrist = (self.position + self.rotation[:, 2] * self.give, self.rotation)
+        wrist = (self.wrist_position, self.rotation)
         force, torque, self._loads = self._springs.solve(wrist, disc, known)
         pb.applyExternalForce(self.body, -1, force, centre, pb.WORLD_FRAME, self.client)
         pb.applyExternalTorque(self.body, -1, torque, pb.WORLD_FRAME, self.client)
@@ -317,12 +341,27 @@ class EndEffector:
             self.magnet.carry()
             pb.stepSimulation(physicsClientId=self.client)
             loads = self._loads
-            pressed = loads[0] + loads[1] + loads[2] + loads[3]
-            self.give = max(0.0, self.give + (pressed - self.params.wrist_max_force) / self._axial)
+            self._limit_force(loads[0] + loads[1] + loads[2] + loads[3])
             up, down = up + loads[0], down + loads[1]
             left, right = left + loads[2], right + loads[3]
         self.time += steps * self.params.time_step
         return np.array([up, down, left, right]) / steps
+
+    def _limit_force(self, pressed: float) -> None:
+        # The arm's force limit (module doc), at its control rate: each guard read's mean
+        # axial load beyond wrist_max_force backs the wrist off by the excess over the mount's
+        # axial stiffness, at most wrist_give_speed (a physics step alone alternates by several
+        # newtons in fast moves; an unbounded retreat would kick a jammed disc on its springs).
+        self._pressed += pressed
+        self._pressed_steps += 1
+        if self._pressed_steps == self.params.steps_per_read:
+            mean = self._pressed / self._pressed_steps
+            most = self.params.wrist_give_speed / self.params.guard_hz
+            excess = (mean - self.params.wrist_max_force) / self._axial
+            self.give = max(0.0, self.give + float(np.clip(excess, -most, most)))
+            self._limited = mean >= self.params.wrist_max_force
+            self.peak_load = max(self.peak_load, mean)
+            self._pressed, self._pressed_steps = 0.0, 0
 
     def follow(
         self, target: Callable[[float], tuple[np.ndarray, np.ndarray]], reads: int
@@ -333,7 +372,11 @@ class EndEffector:
         """
         out = []
         for k in range(1, reads + 1):
-            self.position, self.rotation = target(k / reads)
+            position, self.rotation = target(k / reads)
+            if self._limited:  # at the limit the arm does not advance further along its axis
+                advance = -float(self.rotation[:, 2] @ (position - self.position))
+                self.give += max(advance, 0.0)
+            self.position = position
             loads = self.step(self.params.steps_per_read)
             out.append((self.time, loads))
         return out

@@ -118,7 +118,8 @@ adaptive:
     hemostat: 41
 
 calibration:
-  # Eq. 6's max: the face tilted so only one sensor's rim touches, pressed past contact.
+  # Eq. 6's max: the face tilted so only one sensor's rim touches, pressed past contact (held
+  # at the arm's force limit: one sensor reads about 6 N, 4.5 N above its preload).
   tilt_deg: 20
   press_mm: 3
   # The theta-to-tilt gain is fitted at these tilts on the calibration plate (rsn.grasp.calibration).
@@ -223,8 +224,9 @@ control:
   press_mm: 3
   # RG: give up looking for contact this far past the estimated surface.
   overtravel_mm: 12
-  # RG: contact = the four normalised forces sum to this ("a sharp increase", ~0.3 N);
-  # then press on to press_threshold (~3 N) so that the disc seats on its sensors.
+  # The guarded approach (RG, and a guarded OLG): contact = the four normalised forces sum to
+  # this ("a sharp increase"; ~0.2 N: Eq. 6's max is one sensor pressed at the arm's limit);
+  # then press on to press_threshold (~2.2 N) so that the disc seats on its sensors.
   contact_threshold: 0.05
   press_threshold: 0.5
   # "theta_r was set to 0"; the tolerance Delta theta_r is not given: 1.5 degrees.

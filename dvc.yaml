@@ -690,9 +690,26 @@ stages:
       - src/rsn/imagestore.py
       - src/rsn/grasp/instruments.py
       - src/rsn/grasp/traces.py
+      - src/rsn/grasp/statistics.py
+      - src/rsn/grasp/calibrate_sigma.py
+      - src/rsn/grasp/camera.py
+      - src/rsn/grasp/depth_model.py
+      - src/rsn/grasp/geometry.py
+      - src/rsn/grasp/magnet.py
+      - src/rsn/grasp/rig.py
+      - src/rsn/grasp/mount.py
+      - src/rsn/grasp/vec3.py
+      - src/rsn/grasp/scene.py
+      - src/rsn/seeding.py
       - ${paths.segmentation_set}
       - ${paths.grasp_sigma}
+      - ${paths.grasp_pile_labels}
     params:
+      - seed
+      - grasp.validation
+      - grasp.settle_s
+      - grasp.rig
+      - grasp.camera
       - grasp.pose.hough
       - grasp.figure
     outs:
@@ -737,6 +754,7 @@ stages:
       - ${paths.segmentation_reports}/figures
       - ${paths.grasp_metrics}
       - ${paths.grasp_depth_model}
+      - ${paths.grasp_pose}
       - ${paths.grasp_tray}
       - ${paths.grasp_figures}
       - ${paths.recognition_reports}/metrics.json

@@ -29,6 +29,7 @@ paths:
   grasp_simulation: reports/grasp/simulation.json
   grasp_metrics: reports/grasp/metrics.json
   grasp_pose: reports/grasp/pose.json
+  grasp_pile_labels: labels/real_pile_poses.csv
   grasp_figures: reports/grasp/figures
   grasp_tray_attempts: data/grasp/tray_attempts.csv
   grasp_tray: reports/grasp/tray.json

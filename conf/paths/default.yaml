@@ -38,6 +38,8 @@ grasp_depth_model: ${.grasp_reports}/depth_model.json
 grasp_simulation: ${.grasp_reports}/simulation.json
 grasp_metrics: ${.grasp_reports}/metrics.json
 grasp_pose: ${.grasp_reports}/pose.json
+# the hand-labelled real piles (flat/standing) that grasp_pose_figure judges the call on
+grasp_pile_labels: labels/real_pile_poses.csv
 grasp_figures: ${.grasp_reports}/figures
 # the tray study (grasp_tray): its attempt log, metrics and figures
 grasp_tray_attempts: ${.grasp}/tray_attempts.csv

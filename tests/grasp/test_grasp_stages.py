@@ -73,15 +73,28 @@ def test_sensing_bench_stage_writes_one_row_per_probe(stage_config):
     assert metrics["tilt_error_median_deg"] < 2.0
 
 
-def test_pose_figure_on_a_real_frame(grasp_config, real_frame):
+def test_pose_figure_on_a_real_frame(grasp_config, real_frame, tmp_path):
     cfg = grasp_config
+    cfg.grasp.camera.model = "ideal"  # one sigma_ref: no validation scenes to re-run
+    cfg.paths.grasp_pile_labels = str(tmp_path / "labels.csv")
     Path(cfg.paths.grasp_sigma).parent.mkdir(parents=True)
     Path(cfg.paths.grasp_sigma).write_text(json.dumps({"sigma_ref": 0.02}))
     meta = {"sample": 0, "original": 1, "angle": 0.0}
     write_store(
         cfg.paths.segmentation_set, [(meta, {k: real_frame[k] for k in ("color", "depth", "pile")})]
     )
+    # Every pile of the frame labelled flat: the call is right where sigma_h <= sigma_ref.
+    Path(cfg.paths.grasp_pile_labels).write_text(
+        "original,pile,standing,certain\n" + "".join(f"1,{k},0,1\n" for k in range(1, 6))
+    )
     metrics = pose_figure.run(cfg)["metrics"]
     assert metrics["piles"] == int(real_frame["pile"].max()) and metrics["frames"] == 1
     assert 0 <= metrics["called_standing_share"] <= 1
     assert (Path(cfg.paths.grasp_figures) / "fig6_pose.png").stat().st_size > 10_000
+    sigma = pd.DataFrame(json.loads(Path(cfg.paths.grasp_pose).read_text())["per_pile"])
+    flat = int((sigma["sigma_h"].iloc[:5] <= 0.02).sum())
+    real = metrics["pose_real"]
+    assert real["n"] == 5 and real["flat"] == 5 and real["auc"] is None and "ideal" in real
+    assert real["ideal"]["accuracy"] == flat / 5 and real["ideal"]["sigma_ref"] == 0.02
+    low, high = real["ideal"]["interval"].values()
+    assert low <= flat / 5 <= high

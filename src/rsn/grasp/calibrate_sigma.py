@@ -77,28 +77,42 @@ def choose_threshold(sigma: np.ndarray, standing: np.ndarray) -> tuple[float, fl
     return float(candidates[best[len(best) // 2]]), float(accuracy.max())
 
 
-def run(cfg: DictConfig) -> dict:
-    """Stage entry: simulate the validation scenes, choose sigma_ref, write the outputs."""
-    grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
-    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
+def calibrate(grasp: dict, *, seed: int, jobs: int) -> tuple[float, float, pd.DataFrame]:
+    """sigma_ref on the validation scenes seen by ``grasp["camera"]`` (settled as
+    :func:`camera_settings` returns it).
+
+    Returns
+    -------
+    (sigma_ref, validation accuracy, table)
+        The table has one row per scene: ``scene``, ``sigma_h``, ``standing``,
+        ``called_standing``.
+    """
     scenes = int(grasp["validation"]["scenes"])
     if scenes < 2:
         raise ValueError(f"grasp.validation.scenes = {scenes}: need at least 2 validation scenes")
-    rows = Parallel(n_jobs=int(cfg.jobs))(
-        delayed(validation_scene)(k, grasp, int(cfg.seed))
-        for k in tqdm(range(scenes), desc="sigma_ref scenes")
+    rows = Parallel(n_jobs=jobs)(
+        delayed(validation_scene)(k, grasp, seed)
+        for k in tqdm(range(scenes), desc=f"sigma_ref scenes ({grasp['camera']['model']})")
     )
     table = pd.DataFrame(rows)
     sigma_ref, accuracy = choose_threshold(
         table["sigma_h"].to_numpy(), table["standing"].to_numpy()
     )
     table["called_standing"] = table["sigma_h"] > sigma_ref
+    return sigma_ref, accuracy, table
+
+
+def run(cfg: DictConfig) -> dict:
+    """Stage entry: simulate the validation scenes, choose sigma_ref, write the outputs."""
+    grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
+    sigma_ref, accuracy, table = calibrate(grasp, seed=int(cfg.seed), jobs=int(cfg.jobs))
     with atomic_path(cfg.paths.grasp_validation) as tmp:
         table.to_csv(tmp, index=False)
     metrics = {
         "sigma_ref": sigma_ref,
         "validation_accuracy": accuracy,
-        "scenes": scenes,
+        "scenes": len(table),
         "standing_scenes": int(table["standing"].sum()),
         "flat_scenes": int((~table["standing"]).sum()),
     }

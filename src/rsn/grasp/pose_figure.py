@@ -4,8 +4,15 @@ Reads the segmentation store (``paths.segmentation_set``: fields ``color``, ``de
 ``pile``). Figure 6 is drawn for the unrotated frame of original ``grasp.figure.original``,
 pile ``grasp.figure.pile`` (the k-th LabelMe object), with the Hough vote on the colour
 image's edges. Every ground-truth pile of every unrotated frame is run through the pose
-estimate as well; the dataset has no flat/standing truth, so only the sigma_h distribution and
-the share called standing at the rig's sigma_ref are reported (``paths.grasp_pose``).
+estimate as well: the sigma_h distribution and the share called standing at the rig's sigma_ref
+(``paths.grasp_pose``).
+
+The dataset has no flat/standing truth, so a seeded sample of its piles was labelled by eye
+(``paths.grasp_pile_labels``; how: ``labels/README.md`` and :mod:`rsn.grasp.pile_sheets`).
+``pose_real`` is the call's accuracy on them (Wilson interval) at this camera's sigma_ref and,
+for comparison, at the ideal camera's (re-chosen here on the same validation scenes,
+:func:`rsn.grasp.calibrate_sigma.calibrate`), with the area under the ROC curve of sigma_h
+against the labels: how well any threshold could call the real piles.
 """
 
 from __future__ import annotations
@@ -13,13 +20,19 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 from omegaconf import DictConfig, OmegaConf
+from sklearn.metrics import roc_auc_score
 
+from rsn.grasp.calibrate_sigma import calibrate
 from rsn.grasp.figures import pose_figure
 from rsn.grasp.pose import estimate_pose
 from rsn.grasp.sigma import read_sigma_ref
+from rsn.grasp.statistics import wilson_interval
 from rsn.imagestore import ImageStore
 from rsn.io import write_json
+
+LABEL_COLUMNS = ("original", "pile", "standing", "certain")
 
 
 def run(cfg: DictConfig) -> dict:
@@ -58,6 +71,17 @@ def run(cfg: DictConfig) -> dict:
     if not figure_path.is_file():
         raise ValueError(f"{store.path}: original {wanted} has no pile {cfg.grasp.figure.pile}")
     sigmas = np.array(sigmas)
+    grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
+    ideal_sigma_ref = (
+        sigma_ref
+        if grasp["camera"]["model"] == "ideal"
+        else calibrate(
+            {**grasp, "camera": {**grasp["camera"], "model": "ideal"}},
+            seed=int(cfg.seed),
+            jobs=int(cfg.jobs),
+        )[0]
+    )
+    labels = read_labels(cfg.paths.grasp_pile_labels, pd.DataFrame(per_pile))
     metrics = {
         "piles": int(len(sigmas)),
         "frames": int(len(frames)),
@@ -66,6 +90,99 @@ def run(cfg: DictConfig) -> dict:
         "sigma_h_p90": float(np.percentile(sigmas, 90)),
         "sigma_ref": sigma_ref,
         "called_standing_share": float(np.mean(sigmas > sigma_ref)),
+        "pose_real": pose_accuracy(
+            labels,
+            sigma_ref=sigma_ref,
+            ideal_sigma_ref=ideal_sigma_ref,
+            camera=grasp["camera"]["model"],
+        ),
     }
     write_json(cfg.paths.grasp_pose, {**metrics, "per_pile": per_pile})
     return {"metrics": metrics, "artifacts": [str(figure_path), cfg.paths.grasp_pose]}
+
+
+def read_labels(path: str | Path, piles: pd.DataFrame) -> pd.DataFrame:
+    """The hand labels at `path` joined to the real piles' ``sigma_h`` (`piles`).
+
+    Raises
+    ------
+    ValueError
+        Naming `path` and the row: a missing file or column, a 0/1 column holding anything
+        else, a pile listed twice or one the dataset's unrotated frames do not have.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: missing (the hand-labelled real piles, labels/README.md)")
+    labels = pd.read_csv(path)
+    missing = [c for c in LABEL_COLUMNS if c not in labels]
+    if missing:
+        raise ValueError(f"{path}: no column {missing[0]!r}; need {', '.join(LABEL_COLUMNS)}")
+    for column in ("standing", "certain"):
+        bad = ~pd.to_numeric(labels[column], errors="coerce").isin([0, 1])
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise ValueError(
+                f"{path} row {row + 2}: {column}={labels[column].tolist()[row]!r}: must be 0 or 1"
+            )
+    twice = labels.duplicated(["original", "pile"])
+    if twice.any():
+        row = int(np.flatnonzero(twice)[0])
+        raise ValueError(f"{path} row {row + 2}: pile listed twice")
+    joined = labels.merge(piles, on=["original", "pile"], how="left")
+    unknown = joined["sigma_h"].isna()
+    if unknown.any():
+        row = int(np.flatnonzero(unknown)[0])
+        raise ValueError(
+            f"{path} row {row + 2}: original {joined['original'].iloc[row]} has no pile "
+            f"{joined['pile'].iloc[row]} in the unrotated frames"
+        )
+    return joined.astype({"standing": int, "certain": int}).astype(
+        {"standing": bool, "certain": bool}
+    )
+
+
+def pose_accuracy(
+    labels: pd.DataFrame, *, sigma_ref: float, ideal_sigma_ref: float, camera: str
+) -> dict:
+    """The flat/standing call (``sigma_h > sigma_ref``) against the hand labels.
+
+    Parameters
+    ----------
+    labels : DataFrame
+        :func:`read_labels`' table (``sigma_h``, ``standing``, ``certain``).
+    sigma_ref, ideal_sigma_ref : float, keyword-only
+        The thresholds chosen on the rig's validation scenes under this camera and the ideal one.
+
+    Returns
+    -------
+    dict
+        ``n``, ``standing``, ``flat``, ``certain``, ``auc``, and for ``camera`` (the
+        configured one, its ``model`` named) and ``ideal``: ``sigma_ref``, ``accuracy``, its
+        95 % Wilson ``interval``, ``called_standing`` and ``accuracy_certain`` (on the labels
+        marked certain). Under the ideal camera the two are the same.
+    """
+    standing = labels["standing"].to_numpy()
+    certain = labels["certain"].to_numpy()
+    n = len(labels)
+
+    def judged(threshold: float) -> dict:
+        right = (labels["sigma_h"].to_numpy() > threshold) == standing
+        low, high = wilson_interval(int(right.sum()), n)
+        return {
+            "sigma_ref": float(threshold),
+            "accuracy": float(right.mean()),
+            "interval": {"low": low, "high": high},
+            "called_standing": int((labels["sigma_h"].to_numpy() > threshold).sum()),
+            "accuracy_certain": float(right[certain].mean()),
+        }
+
+    two_classes = 0 < standing.sum() < n
+    return {
+        "n": n,
+        "standing": int(standing.sum()),
+        "flat": int(n - standing.sum()),
+        "certain": int(certain.sum()),
+        "auc": float(roc_auc_score(standing, labels["sigma_h"])) if two_classes else None,
+        "camera": {"model": camera, **judged(sigma_ref)},
+        "ideal": judged(ideal_sigma_ref),
+    }

@@ -1278,6 +1278,44 @@ report:
     - label: worst strongest lighting cell accuracy, robust (before)
       paper: null
       key: methods.robust.goal.lighting_strongest_worst.accuracy
+  - name: 'Pose estimation on the dataset''s real piles: the flat/standing call (sigma_h
+      > sigma_ref) against 60 hand-labelled piles (labels/README.md); Wilson 95% intervals'
+    metrics: reports/grasp/pose.json
+    config: grasp.camera
+    rows:
+    - label: labelled piles
+      paper: null
+      key: pose_real.n
+    - label: labelled standing
+      paper: null
+      key: pose_real.standing
+    - label: accuracy at this camera's sigma_ref
+      paper: null
+      key: pose_real.camera.accuracy
+    - label: accuracy at this camera's sigma_ref, 95% interval low
+      paper: null
+      key: pose_real.camera.interval.low
+    - label: accuracy at this camera's sigma_ref, 95% interval high
+      paper: null
+      key: pose_real.camera.interval.high
+    - label: piles called standing at this camera's sigma_ref
+      paper: null
+      key: pose_real.camera.called_standing
+    - label: accuracy at the ideal camera's sigma_ref
+      paper: null
+      key: pose_real.ideal.accuracy
+    - label: accuracy at the ideal camera's sigma_ref, 95% interval low
+      paper: null
+      key: pose_real.ideal.interval.low
+    - label: accuracy at the ideal camera's sigma_ref, 95% interval high
+      paper: null
+      key: pose_real.ideal.interval.high
+    - label: 'sigma_h against the labels: area under the ROC curve (any threshold)'
+      paper: null
+      key: pose_real.auc
+    - label: 'all 301 real piles: share called standing'
+      paper: null
+      key: called_standing_share
   - name: Data augmentation (our sets against the authors')
     metrics: reports/augment/segmentation.json
     config: augment

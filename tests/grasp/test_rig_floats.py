@@ -1,5 +1,4 @@
-"""The rig's per-step float arithmetic: numpy's results to the last bit (to 4 ulp where numpy's
-own rounding depends on the CPU), and the mount's statics."""
+"""The rig's per-step float arithmetic: numpy's results to the last bit, and the mount's statics."""
 
 import numpy as np
 import pytest
@@ -45,9 +44,7 @@ def test_matrix_rows_and_rotation_vector_round_as_their_numpy_forms():
         vee = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]]) / 2
         sine = float(np.linalg.norm(vee))
         expected = vee * (float(np.arctan2(sine, (np.trace(m) - 1) / 2)) / sine)
-        # numpy's norm and arctan2 take SIMD paths chosen per CPU that may round the last bit
-        # differently (seen on an AMD EPYC); the rig's Python floats round the same everywhere.
-        np.testing.assert_array_max_ulp(np.array(rotation_vector(m.tolist())), expected, maxulp=4)
+        assert rotation_vector(m.tolist()) == tuple(expected.tolist())
         np.testing.assert_allclose(rotation_vector(m.tolist()), axis / np.linalg.norm(axis) * angle)
 
 

@@ -141,3 +141,37 @@ def test_a_headline_on_a_mechanism_is_refused(cfg) -> None:
 def test_a_missing_metrics_file_is_named(cfg) -> None:
     with pytest.raises(ValueError, match=r"metrics\.json: metrics file missing"):
         run(cfg)
+
+
+def test_a_diagnosis_is_filled_from_the_metrics_and_only_when_the_claim_fails(cfg) -> None:
+    claims = _claims(cfg)
+    level = next(claim for claim in claims if claim["kind"] == "level")
+    level["diagnosis"] = {
+        "text": "ours is {ours:.2f} on {n} samples",
+        "values": {"ours": level["ours"], "n": {"metrics": level["metrics"], "key": level["n"]}},
+    }
+    cfg.report.claims = claims
+
+    _write(_evidence(claims, holds=False))
+    run(cfg)
+    rows = {row["id"]: row for row in read_metrics(cfg.paths.claims)["claims"]}
+    paper, tolerance = level["paper"], level["tolerance"]
+    worse = -3 if level["better"] in ("higher", "none") else 3
+    assert (
+        rows[level["id"]]["diagnosis"] == f"ours is {paper + worse * tolerance:.2f} on 100 samples"
+    )
+    assert all(row["diagnosis"] is None for key, row in rows.items() if key != level["id"])
+
+    _write(_evidence(claims, holds=True))
+    run(cfg)
+    assert read_metrics(cfg.paths.claims)["claims"][claims.index(level)]["diagnosis"] is None
+
+
+def test_a_diagnosis_that_does_not_fit_its_values_is_named(cfg) -> None:
+    claims = _claims(cfg)
+    level = next(claim for claim in claims if claim["kind"] == "level")
+    level["diagnosis"] = {"text": "ours is {missing}", "values": {"ours": level["ours"]}}
+    cfg.report.claims = claims
+    _write(_evidence(claims, holds=False))
+    with pytest.raises(ValueError, match=f"claim '{level['id']}': diagnosis text does not fit"):
+        run(cfg)

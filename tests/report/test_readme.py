@@ -12,7 +12,7 @@ from rsn.report.readme import BEGIN, END, current_block, results_block, update
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _claims_file(tmp_path: Path, verdict: str) -> Path:
+def _claims_file(tmp_path: Path, verdict: str, diagnosis: str | None = None) -> Path:
     claim = {
         "id": "level",
         "claim": "The method reaches 0.90",
@@ -23,6 +23,7 @@ def _claims_file(tmp_path: Path, verdict: str) -> Path:
         "test": "bootstrap",
         "p": None,
         "verdict": verdict,
+        "diagnosis": diagnosis,
     }
     path = tmp_path / "claims.json"
     path.write_text(json.dumps({"claims": [claim], "verdicts": {"level": verdict}}))
@@ -62,3 +63,13 @@ def test_a_changed_verdict_changes_the_readme(tmp_path: Path) -> None:
 def test_missing_repeated_or_swapped_markers_are_an_error(text: str) -> None:
     with pytest.raises(ValueError, match="README.md: needs exactly one"):
         current_block(text)
+
+
+def test_a_diagnosis_follows_the_table(tmp_path: Path) -> None:
+    readme = tmp_path / "README.md"
+    readme.write_text(f"{BEGIN}\n{END}\n")
+    update(readme, _claims_file(tmp_path, "not reproduced", diagnosis="the camera is too clean"))
+    block = current_block(readme.read_text())
+    table_end = block.index("| The method reaches 0.90 |")
+    line = "- The method reaches 0.90 (not reproduced): the camera is too clean"
+    assert line in block and block.index(line) > table_end

@@ -88,6 +88,22 @@ def test_the_claims_table_comes_first(cfg, tmp_path: Path) -> None:
     )
 
 
+def test_a_failed_claims_diagnosis_follows_the_claims_table(cfg, tmp_path: Path) -> None:
+    failed = {**CLAIM, "verdict": "not reproduced", "diagnosis": "the folds are too small <3"}
+    Path(cfg.paths.claims).write_text(json.dumps({"claims": [failed]}))
+    cfg.report.figures = []
+    _write_metrics(cfg, np.random.default_rng(5))
+    run(cfg)
+    markdown = Path(cfg.paths.report_md).read_text()
+    line = "- The proposed segmentation reaches max F1 0.90 (not reproduced): the folds are too"
+    assert markdown.index("| The proposed segmentation") < markdown.index(line)
+    assert markdown.index(line) < markdown.index("## Instrument pack segmentation")
+    assert (
+        "(not reproduced): the folds are too small &lt;3</li></ul>"
+        in Path(cfg.paths.report_html).read_text()
+    )
+
+
 def test_figures_are_embedded_and_a_missing_one_is_an_error(cfg, tmp_path: Path) -> None:
     _write_metrics(cfg, np.random.default_rng(4))
     png = tmp_path / "f.png"

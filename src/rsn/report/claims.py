@@ -7,11 +7,15 @@ says, its section, the paper's number(s), its kind (level, ordering, mechanism; 
 ``paths.claims``::
 
     {"claims": [{"id", "claim", "section", "kind", "paper", "ours", "interval", "n", "test",
-                 "p", "verdict", "reason", "samples_to_decide"}, ...],
+                 "p", "verdict", "reason", "samples_to_decide", "diagnosis"}, ...],
      "verdicts": {id: verdict, ...},
      "counts": {"reproduced": k, "not reproduced": k, "inconclusive": k}}
 
-(the list keeps the claims in the paper's order for the report and the README), and
+(the list keeps the claims in the paper's order for the report and the README). A claim may
+carry a ``diagnosis``: a sentence on why it does not hold here, whose numbers are looked up like
+the evidence (``text`` with ``{name}`` or ``{name:.1f}`` fields, ``values`` naming each field's
+dotted key, in the claim's metrics file or ``{metrics, key}``); it is written only when the
+verdict is not *reproduced*, so no sentence outlives the result it explains. Then
 ``paths.headline``, the one file of ``dvc.yaml``'s ``metrics:``: the ``ours`` of every claim
 that has a ``headline`` name, under that name, and the verdict counts::
 
@@ -32,6 +36,7 @@ from rsn.io import write_json
 from rsn.report.metrics import lookup, number, read_metrics
 from rsn.report.verdicts import (
     INCONCLUSIVE,
+    REPRODUCED,
     VERDICTS,
     Check,
     Verdict,
@@ -123,7 +128,32 @@ def judge(claim: Mapping[str, Any], read: Any) -> dict[str, Any]:
         "verdict": verdict.verdict,
         "reason": verdict.reason,
         "samples_to_decide": verdict.samples_to_decide,
+        "diagnosis": None if verdict.verdict == REPRODUCED else _diagnosis(claim, read),
     }
+
+
+def _diagnosis(claim: Mapping[str, Any], read: Any) -> str | None:
+    # The claim's diagnosis sentence with its numbers filled in from the metrics files.
+    diagnosis = claim.get("diagnosis")
+    if diagnosis is None:
+        return None
+    values = {}
+    for name, where in diagnosis.get("values", {}).items():
+        path, key = (
+            (where.get("metrics", claim.get("metrics")), where["key"])
+            if isinstance(where, Mapping)
+            else (claim.get("metrics"), where)
+        )
+        value = number(read(path, key))
+        if value is None:
+            return f"{key} was not measured"
+        values[name] = int(value) if float(value).is_integer() else value  # "250", not "250.0"
+    try:
+        return diagnosis["text"].format(**values)
+    except (KeyError, ValueError, IndexError) as error:
+        raise ValueError(
+            f"claim {claim['id']!r}: diagnosis text does not fit its values ({error!r})"
+        ) from None
 
 
 def _pair(value: Any) -> list[float] | None:

@@ -1,7 +1,9 @@
-"""The README's results table, written from ``reports/claims.json`` by the report's own renderer.
+"""The README's results table and its diagnoses, written from ``reports/claims.json`` by the
+report's own renderer.
 
 ``python -m rsn.report.readme [README.md] [claims.json]`` replaces the lines between the markers
-``<!-- claims:begin -->`` and ``<!-- claims:end -->`` with the claims table, so that the README
+``<!-- claims:begin -->`` and ``<!-- claims:end -->`` with the claims table and the diagnosis of
+every claim that does not hold (:func:`rsn.report.render.claims_diagnoses`), so that the README
 and the report cannot disagree (a test checks that the committed README holds the table of the
 committed claims file).
 """
@@ -13,15 +15,18 @@ from pathlib import Path
 
 from rsn.io import write_text
 from rsn.report.metrics import read_metrics
-from rsn.report.render import claims_table, markdown_table
+from rsn.report.render import DIAGNOSES_INTRO, claims_diagnoses, claims_table, markdown_table
 
 BEGIN, END = "<!-- claims:begin -->", "<!-- claims:end -->"
 
 
 def results_block(claims_path: str | Path) -> str:
-    """The Markdown table of the claims in `claims_path`, between the markers."""
+    """The Markdown table of the claims in `claims_path` and their diagnoses, between the
+    markers."""
     claims = read_metrics(claims_path)["claims"]
-    return "\n".join([BEGIN, *markdown_table(*claims_table(claims)), END])
+    diagnoses = claims_diagnoses(claims)
+    why = ["", DIAGNOSES_INTRO, "", *(f"- {line}" for line in diagnoses)] if diagnoses else []
+    return "\n".join([BEGIN, *markdown_table(*claims_table(claims)), *why, END])
 
 
 def current_block(readme: str, *, name: str = "README.md") -> str:

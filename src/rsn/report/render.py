@@ -1,7 +1,8 @@
 """The report's blocks rendered as Markdown and as one self-contained HTML page.
 
 A report is a list of renderer-neutral blocks ``(kind, *content)``: ``("h1", text)``,
-``("h2", text)``, ``("p", text)``, ``("table", header, rows)``, ``("code", summary, text)`` and
+``("h2", text)``, ``("p", text)``, ``("list", items)``, ``("table", header, rows)``,
+``("code", summary, text)`` and
 ``("figure", {"number", "title", "caption", "config", "path"})``.
 """
 
@@ -46,6 +47,8 @@ def to_markdown(blocks: list[tuple], *, base: Path) -> str:
             lines += ["#" * int(kind[1]) + " " + content[0], ""]
         elif kind == "p":
             lines += [content[0], ""]
+        elif kind == "list":
+            lines += [*(f"- {item}" for item in content[0]), ""]
         elif kind == "table":
             lines += [*markdown_table(*content), ""]
         elif kind == "code":
@@ -82,6 +85,8 @@ def to_html(blocks: list[tuple]) -> str:
             parts.append(f"<h1>{escape(content[0])}</h1>")
         elif kind in ("h2", "p"):
             parts.append(f"<{kind}>{escape(content[0])}</{kind}>")
+        elif kind == "list":
+            parts.append("<ul>" + "".join(f"<li>{escape(i)}</li>" for i in content[0]) + "</ul>")
         elif kind == "table":
             header, rows = content
             cells = "".join(f"<th>{escape(cell)}</th>" for cell in header)
@@ -154,6 +159,19 @@ def claims_table(claims: list[dict]) -> tuple[list[str], list[list[str]]]:
             ]
         )
     return CLAIMS_HEADER, rows
+
+
+DIAGNOSES_INTRO = "Why the claims that do not hold here do not (numbers from this run):"
+
+
+def claims_diagnoses(claims: list[dict]) -> list[str]:
+    """One line per claim that does not hold and carries a diagnosis (``claims.json``): the
+    claim, its verdict, then the diagnosis, in the claims' order."""
+    return [
+        f"{claim['claim']} ({claim['verdict']}): {claim['diagnosis']}"
+        for claim in claims
+        if claim.get("diagnosis")
+    ]
 
 
 def _paper(value: object) -> str:

@@ -19,7 +19,14 @@ from omegaconf import DictConfig, OmegaConf
 from rsn.io import write_text
 from rsn.report.metrics import lookup, number, read_metrics
 from rsn.report.provenance import pipeline_outputs, source_commit, stage_table
-from rsn.report.render import claims_table, format_number, to_html, to_markdown
+from rsn.report.render import (
+    DIAGNOSES_INTRO,
+    claims_diagnoses,
+    claims_table,
+    format_number,
+    to_html,
+    to_markdown,
+)
 from rsn.report.verdicts import VERDICTS
 
 
@@ -74,6 +81,9 @@ def _document(cfg: DictConfig, claims, tables, figures, stages) -> list[tuple]:
         ("p", f"{len(claims)} claims: {counts}. {cfg.report.claims_rule}"),
         ("table", *claims_table(claims)),
     ]
+    diagnoses = claims_diagnoses(claims)
+    if diagnoses:
+        blocks += [("p", DIAGNOSES_INTRO), ("list", diagnoses)]
     for experiment, rows in tables:
         blocks.append(("h2", experiment["name"]))
         blocks.append(

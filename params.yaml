@@ -29,6 +29,7 @@ paths:
   grasp_simulation: reports/grasp/simulation.json
   grasp_metrics: reports/grasp/metrics.json
   grasp_pose: reports/grasp/pose.json
+  grasp_pile_labels: labels/real_pile_poses.csv
   grasp_figures: reports/grasp/figures
   grasp_tray_attempts: data/grasp/tray_attempts.csv
   grasp_tray: reports/grasp/tray.json
@@ -230,6 +231,7 @@ grasp:
     lateral_stiffness: 20000.0
     face_friction: 0.5
     wrist_max_force: 6.0
+    wrist_give_speed: 0.05
     face_rings: 3
     magnet:
       holding_force: 25.0
@@ -377,6 +379,7 @@ grasp:
     accel_mm_s2: 200
     slow_mm: 6
     slow_mm_s: 6
+    olg_approach: guarded
     press_mm: 3
     overtravel_mm: 12
     contact_threshold: 0.05
@@ -1275,6 +1278,44 @@ report:
     - label: worst strongest lighting cell accuracy, robust (before)
       paper: null
       key: methods.robust.goal.lighting_strongest_worst.accuracy
+  - name: 'Pose estimation on the dataset''s real piles: the flat/standing call (sigma_h
+      > sigma_ref) against 60 hand-labelled piles (labels/README.md); Wilson 95% intervals'
+    metrics: reports/grasp/pose.json
+    config: grasp.camera
+    rows:
+    - label: labelled piles
+      paper: null
+      key: pose_real.n
+    - label: labelled standing
+      paper: null
+      key: pose_real.standing
+    - label: accuracy at this camera's sigma_ref
+      paper: null
+      key: pose_real.camera.accuracy
+    - label: accuracy at this camera's sigma_ref, 95% interval low
+      paper: null
+      key: pose_real.camera.interval.low
+    - label: accuracy at this camera's sigma_ref, 95% interval high
+      paper: null
+      key: pose_real.camera.interval.high
+    - label: piles called standing at this camera's sigma_ref
+      paper: null
+      key: pose_real.camera.called_standing
+    - label: accuracy at the ideal camera's sigma_ref
+      paper: null
+      key: pose_real.ideal.accuracy
+    - label: accuracy at the ideal camera's sigma_ref, 95% interval low
+      paper: null
+      key: pose_real.ideal.interval.low
+    - label: accuracy at the ideal camera's sigma_ref, 95% interval high
+      paper: null
+      key: pose_real.ideal.interval.high
+    - label: 'sigma_h against the labels: area under the ROC curve (any threshold)'
+      paper: null
+      key: pose_real.auc
+    - label: 'all 301 real piles: share called standing'
+      paper: null
+      key: called_standing_share
   - name: Data augmentation (our sets against the authors')
     metrics: reports/augment/segmentation.json
     config: augment

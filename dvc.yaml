@@ -729,6 +729,8 @@ stages:
       - src/rsn/report/verdicts.py
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.grasp_metrics}
+      - ${paths.grasp_reports}/details.json
+      - ${paths.grasp_pose}
       - ${paths.recognition_reports}/metrics.json
     params:
       - report.claims

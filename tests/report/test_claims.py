@@ -90,7 +90,8 @@ def test_every_claim_is_well_formed_and_its_metrics_file_a_dep_of_the_stage(cfg)
         for dep in stage["deps"]
     }
     for claim in claims:
-        for check in [claim, *claim.get("checks", [])]:
+        values = claim.get("diagnosis", {}).get("values", {}).values()
+        for check in [claim, *claim.get("checks", []), *(v for v in values if isinstance(v, dict))]:
             path = check.get("metrics")
             assert path is None or path in deps, f"claim {claim['id']}: {path} is no dep"
 

@@ -47,17 +47,22 @@ def plate_world(params: RigParams, normal: np.ndarray) -> int:
     return client
 
 
-def probe(effector, calibration, gains: Gains, aim, rotation, *, standoff=0.006) -> np.ndarray:
-    """Guarded approach to `aim`, press, hold: the normalised forces ``(4,)`` seated."""
+def probe(
+    effector, calibration, gains: Gains, aim, rotation, *, standoff=0.006
+) -> tuple[np.ndarray, float | None]:
+    """Guarded approach to `aim`, press, hold: the normalised forces ``(4,)`` seated and the
+    approach's tare (:func:`rsn.grasp.control.guarded_approach`); zeros and None without
+    contact."""
     log = Logger(effector, calibration, {})
     travel(effector, log, "move", aim + rotation[:, 2] * standoff, rotation, 0.1)
     hold(effector, log, "move", 0.05)
-    if not guarded_approach(
+    tare = guarded_approach(
         effector, log, calibration, gains, aim, rotation, standoff=standoff, overtravel=0.006
-    ):
-        return np.zeros(4)
-    press(effector, log, calibration, gains, limit=0.003)
-    return fz.normalise(effector.read(hold(effector, log, "contact", 0.08)), calibration)
+    )
+    if tare is None:
+        return np.zeros(4), None
+    press(effector, log, calibration, gains, tare=tare, limit=0.003)
+    return fz.normalise(effector.read(hold(effector, log, "contact", 0.08)), calibration), tare
 
 
 def calibrate(
@@ -100,7 +105,7 @@ def calibrate(
             rotation = VERTICAL @ axis_angle(np.array([0.0, 1.0, 0.0]), np.radians(tilt))
             effector.position, effector.rotation = ready.copy(), VERTICAL
             effector.step(params.steps_per_read * 6)
-            forces = probe(effector, provisional, gains_control, np.zeros(3), rotation)
+            forces, _ = probe(effector, provisional, gains_control, np.zeros(3), rotation)
             theta = fz.contact_angle(fz.contact_normal(forces))
             tangents.append((np.tan(theta), np.tan(np.radians(tilt))))
         x, y = np.array(tangents).T

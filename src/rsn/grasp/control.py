@@ -9,8 +9,12 @@ The reactive loop (paper, "Reactive Grasping Protocol", Figure 9), as run here:
 
 1. :func:`guarded_approach`: along the face axis, fast to ``slow_mm`` before the estimated
    surface, then slowly; stop at the first read whose normalised forces sum to
-   ``contact_threshold`` (the "sharp increase").
-2. :func:`press`: on to ``press_threshold`` (about 3 N), so that the disc seats on its springs.
+   ``contact_threshold`` more than at the approach's start (the "sharp increase"; the tare:
+   tilted off the ready pose where eq. 6's minimum is taken, the disc's own weight loads the
+   sensors differently, by more than the threshold on an oblique approach to a standing pile,
+   so an absolute threshold would call contact before any touch).
+2. :func:`press`: on to ``press_threshold`` above the tare (about 2 N), so that the disc seats
+   on its springs.
 3. :func:`servo_flush`: the tilt estimate (:func:`rsn.grasp.forces.face_tilt`, theta against
    ``theta_r = 0``) turns the wrist about the contact point (the centre of pressure the sensors
    give), a fraction ``servo_gain`` of the estimate per read and at most ``turn_rate``, holding
@@ -138,12 +142,14 @@ def _normalised(effector: EndEffector, calibration: fz.Calibration, loads) -> np
 
 def guarded_approach(
     effector, log, calibration, gains: Gains, aim, rotation, *, standoff, overtravel
-) -> bool:
+) -> float | None:
     """Approach `aim` along the face axis from `standoff` m; stop at first touch.
 
-    Returns whether contact was found before `overtravel` m past `aim`.
+    Returns the tare (the normalised forces' sum at the approach's start, which the press and
+    the servo measure from) when contact was found before `overtravel` m past `aim`, else None.
     """
     axis = rotation[:, 2]
+    tare = None
     rate = effector.params.guard_hz
     offset, speed = standoff, 0.0
     slow_from = gains.slow_mm / 1000
@@ -157,14 +163,18 @@ def guarded_approach(
         position = aim + axis * offset
         reads = effector.follow(lambda s, p=position: (p, rotation), 1)
         log.add("approach", reads)
-        if _normalised(effector, calibration, reads[-1][1]).sum() >= gains.contact_threshold:
+        forces_sum = float(_normalised(effector, calibration, reads[-1][1]).sum())
+        if tare is None:
+            tare = forces_sum
+        elif forces_sum - tare >= gains.contact_threshold:
             log.flush("contact")
-            return True
-    return False
+            return tare
+    return None
 
 
-def press(effector, log, calibration, gains: Gains, *, limit: float) -> None:
-    """Advance along the face axis at the slow speed until the press threshold (or `limit` m)."""
+def press(effector, log, calibration, gains: Gains, *, tare: float, limit: float) -> None:
+    """Advance along the face axis at the slow speed until the press threshold above `tare`
+    (:func:`guarded_approach`) or `limit` m."""
     axis = effector.rotation[:, 2]
     step = gains.slow_mm_s / 1000 / effector.params.guard_hz
     travelled = 0.0
@@ -173,7 +183,7 @@ def press(effector, log, calibration, gains: Gains, *, limit: float) -> None:
         travelled += step
         reads = effector.follow(lambda s, p=position: (p, effector.rotation), 1)
         log.add("contact", reads)
-        if _normalised(effector, calibration, reads[-1][1]).sum() >= gains.press_threshold:
+        if _normalised(effector, calibration, reads[-1][1]).sum() - tare >= gains.press_threshold:
             return
 
 
@@ -188,8 +198,9 @@ def centre_of_pressure(effector: EndEffector, loads: np.ndarray) -> np.ndarray:
     return effector.wrist_position + effector.rotation[:, :2] @ xy
 
 
-def servo_flush(effector, log, calibration, gains: Gains) -> int:
-    """Turn the wrist about the contact until the force plane is level (module doc, step 3).
+def servo_flush(effector, log, calibration, gains: Gains, *, tare: float) -> int:
+    """Turn the wrist about the contact until the force plane is level (module doc, step 3);
+    the press is kept at ``press_threshold`` above `tare` (:func:`guarded_approach`).
 
     Returns the number of 5 Hz samples spent turning (the trial's ``corrections``).
     """
@@ -213,7 +224,7 @@ def servo_flush(effector, log, calibration, gains: Gains) -> int:
             continue
         settled = 0
         turning_reads += 1
-        if forces_sum < gains.press_threshold:  # keep the press while turning
+        if forces_sum - tare < gains.press_threshold:  # keep the press while turning
             effector.position = effector.position - effector.rotation[:, 2] * (
                 gains.slow_mm_s / 1000 / rate
             )

@@ -326,7 +326,7 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
             depth / (control["approach_mm_s"] / 1000),
         )
     else:
-        contact = guarded_approach(
+        tare = guarded_approach(
             effector,
             log,
             calibration,
@@ -336,10 +336,11 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
             standoff=standoff,
             overtravel=control["overtravel_mm"] / 1000,
         )
+        contact = tare is not None
         if contact:
-            press(effector, log, calibration, gains, limit=0.004)
+            press(effector, log, calibration, gains, tare=tare, limit=0.004)
             if protocol != "olg":  # a guarded OLG: RG's approach and press, no correction
-                corrections = servo_flush(effector, log, calibration, gains)
+                corrections = servo_flush(effector, log, calibration, gains, tare=tare)
     face, disc = effector.actual_face()
     faced = effector.face_contact()
     under = bool(np.any((faced.bodies == target) & (faced.gaps < effector.params.magnet.reach)))

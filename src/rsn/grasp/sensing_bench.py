@@ -41,8 +41,9 @@ def _tilted(azimuth_deg: float, tilt_deg: float) -> np.ndarray:
 
 def measure(effector, calibration, gains: Gains, aim, rotation) -> tuple[np.ndarray, np.ndarray]:
     """Probe at `aim` from frame `rotation`, servo flush; estimated normal and final wrist axis."""
-    probe(effector, calibration, gains, aim, rotation)
-    servo_flush(effector, Logger(effector, calibration, {}), calibration, gains)
+    _, tare = probe(effector, calibration, gains, aim, rotation)
+    if tare is not None:  # no touch, nothing to level
+        servo_flush(effector, Logger(effector, calibration, {}), calibration, gains, tare=tare)
     loads = effector.step(effector.params.steps_per_read * 4)
     tilt, axis = fz.face_tilt(
         fz.normalise(effector.read(loads), calibration), calibration.tilt_gain

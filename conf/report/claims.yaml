@@ -116,6 +116,19 @@ claims:
     better: higher
     tolerance: 0.05
     test: Wilson 95% interval over the powered study's scenes
+    diagnosis:
+      text: >-
+        of {n} scenes RG lost {weak} to a weak hold, {lift} in the lift, {transfer} in the transfer
+        and {none} without contact; its face meets standing piles at a median {standing:.1f} deg at
+        switch-on (flat piles {flat:.1f} deg)
+      values:
+        n: powered.n_per_protocol
+        weak: powered.failures.rg.weak_hold
+        lift: powered.failures.rg.lost_in_lift
+        transfer: powered.failures.rg.lost_in_transfer
+        none: powered.failures.rg.no_contact
+        standing: powered.misalignment_deg.rg.per_pose.standing.median
+        flat: powered.misalignment_deg.rg.per_pose.flat.median
   - id: olg_success_level
     headline: olg_success
     claim: "Open-loop grasping picks with success rate 0.64"
@@ -129,6 +142,19 @@ claims:
     better: none
     tolerance: 0.05
     test: Wilson 95% interval over the powered study's scenes
+    diagnosis:
+      text: >-
+        the rig's optical approach errs by a median {flat:.1f} deg on flat piles (p90 {flat90:.0f}
+        deg) and {standing:.1f} deg on standing ones, and the dose-response curve brings OLG down to
+        the paper's 0.64 only with {added:.1f} deg [{low:.1f}, {high:.1f}] of orientation error
+        added: the paper's open-loop arm behaves like ours with about that much more approach error
+      values:
+        flat: normal_error_deg.flat.optical.median
+        flat90: normal_error_deg.flat.optical.p90
+        standing: normal_error_deg.standing.optical.median
+        added: dose_response.olg_error_at_paper_rate
+        low: dose_response.olg_error_at_paper_rate_ci.0
+        high: dose_response.olg_error_at_paper_rate_ci.1
   - id: rg_beats_olg
     claim: "RG beats OLG in pick success (0.92 against 0.64, paired t-test p = 0.029)"
     section: Reactive Grasping Experiment (Figure 13)
@@ -141,6 +167,13 @@ claims:
     n: powered.n_per_protocol
     margin: 0.05
     test: exact McNemar on the paired scenes, one-sided
+    diagnosis:
+      text: >-
+        RG's face meets the target at a median {rg:.1f} deg at switch-on against OLG's {olg:.1f}
+        deg, yet the two share the guarded press, which seats the disc for both
+      values:
+        rg: powered.misalignment_deg.rg.median
+        olg: powered.misalignment_deg.olg.median
   - id: rg_beats_olg_paper_protocol
     claim: "On the paper's protocol (10 picks per type), RG beats OLG: per-type paired one-tailed t-test p = 0.029"
     section: Reactive Grasping Experiment (Figure 13)
@@ -153,6 +186,15 @@ claims:
     n: rg.trials
     margin: 0.05
     test: the paper's per-type paired one-tailed t-test (interval Newcombe's, paired scenes)
+    diagnosis:
+      text: >-
+        {n} picks per protocol decide only a large gap: Newcombe's interval on RG - OLG is
+        [{low:+.3f}, {high:+.3f}] (on the powered study's paired scenes: {powered:+.3f})
+      values:
+        n: rg.trials
+        low: rg_minus_olg_ci.low
+        high: rg_minus_olg_ci.high
+        powered: powered.success.rg_minus_olg
   - id: rg_more_false_alarms
     claim: "RG has the higher false-alarm rate (13% against 6.3%)"
     section: Reactive Grasping Experiment
@@ -165,6 +207,14 @@ claims:
     n: powered.n_per_protocol
     margin: 0.03
     test: exact McNemar on the paired scenes' false alarms per trial, one-sided
+    diagnosis:
+      text: >-
+        a false alarm is a neighbour drawn along by the held part's flux, which both protocols
+        meet alike: per trial RG {rg:.3f}, OLG {olg:.3f} ({total} false alarms in all)
+      values:
+        rg: powered.false_alarms.rg.per_trial
+        olg: powered.false_alarms.olg.per_trial
+        total: powered.false_alarms.total
   - id: rg_false_alarm_level
     headline: rg_false_alarms
     claim: "6 of RG's 46 successful picks lift several instruments (13%)"
@@ -207,6 +257,16 @@ claims:
       - {label: "median tilt error (deg)", key: sensing.tilt_error_median_deg, op: "<=", value: 2.0}
       - {label: "tilt correlation", key: sensing.tilt_correlation, op: ">=", value: 0.95}
     test: sensing bench, steel plate at known tilts 0-20 deg in 8 azimuths
+    diagnosis:
+      text: >-
+        a narrow shank tilted about its own long axis touches the disc within a few millimetres of
+        its centre and tilts it little: the Babcock's estimates correlate
+        r = {babcock:.2f} with its tilt, the plate's r = {plate:.3f} (median error {plate_error:.2f}
+        deg)
+      values:
+        babcock: {metrics: "${paths.grasp_reports}/details.json", key: sensing_per_surface.babcock.tilt_correlation}
+        plate: {metrics: "${paths.grasp_reports}/details.json", key: sensing_per_surface.plate.tilt_correlation}
+        plate_error: {metrics: "${paths.grasp_reports}/details.json", key: sensing_per_surface.plate.tilt_error_median_deg}
   # --- "Instrument Recognition Experiment", Figure 14 ----------------------------------------
   - id: recognition_level
     headline: rec_accuracy

@@ -12,7 +12,7 @@ from omegaconf import OmegaConf
 
 from rsn.config import CONF_DIR
 from rsn.report.claims import KINDS, run
-from rsn.report.metrics import read_metrics
+from rsn.report.metrics import lookup, read_metrics
 from rsn.report.verdicts import NOT_REPRODUCED, REPRODUCED
 
 LESS = {"<", "<="}
@@ -59,6 +59,10 @@ def _evidence(claims: list[dict], *, holds: bool) -> dict[str, dict]:
             _set(tree, claim["interval"], [difference - margin / 2, difference + margin / 2])
             if claim.get("p"):
                 _set(tree, claim["p"], 0.001 if holds else 0.5)
+    for claim in claims:  # a file only a diagnosis reads exists, its values unmeasured
+        for where in claim.get("diagnosis", {}).get("values", {}).values():
+            if isinstance(where, dict) and "metrics" in where:
+                files.setdefault(where["metrics"], {})
     return files
 
 
@@ -145,7 +149,7 @@ def test_a_missing_metrics_file_is_named(cfg) -> None:
 
 
 def test_a_diagnosis_is_filled_from_the_metrics_and_only_when_the_claim_fails(cfg) -> None:
-    claims = _claims(cfg)
+    claims = [{k: v for k, v in claim.items() if k != "diagnosis"} for claim in _claims(cfg)]
     level = next(claim for claim in claims if claim["kind"] == "level")
     level["diagnosis"] = {
         "text": "ours is {ours:.2f} on {n} samples",
@@ -166,6 +170,38 @@ def test_a_diagnosis_is_filled_from_the_metrics_and_only_when_the_claim_fails(cf
     _write(_evidence(claims, holds=True))
     run(cfg)
     assert read_metrics(cfg.paths.claims)["claims"][claims.index(level)]["diagnosis"] is None
+
+
+def test_every_configured_diagnosis_fits_its_values(cfg) -> None:
+    claims = _claims(cfg)
+    files = _evidence(claims, holds=False)
+    diagnosed = [claim for claim in claims if "diagnosis" in claim]
+    assert diagnosed
+    for claim in diagnosed:
+        for where in claim["diagnosis"]["values"].values():
+            path, key = (
+                (where.get("metrics", claim.get("metrics")), where["key"])
+                if isinstance(where, dict)
+                else (claim.get("metrics"), where)
+            )
+            tree = files.setdefault(path, {})
+            *parents, leaf = key.split(".")
+            if lookup(tree, key) is not None:  # the claim's own evidence keeps its value
+                continue
+            parent = lookup(tree, ".".join(parents))
+            if isinstance(parent, list) and len(parent) == 2:  # an interval read by its ends
+                _set(tree, ".".join(parents), dict(zip(("low", "high"), parent, strict=True)))
+                continue
+            if leaf.isdigit():  # an interval's end: the list it indexes
+                _set(tree, ".".join(parents), [1.25, 1.75])
+            else:
+                _set(tree, key, 1.5)
+    _write(files)
+    run(cfg)
+    rows = {row["id"]: row for row in read_metrics(cfg.paths.claims)["claims"]}
+    for claim in diagnosed:
+        text = rows[claim["id"]]["diagnosis"]
+        assert text and "was not measured" not in text and "{" not in text, (claim["id"], text)
 
 
 def test_a_diagnosis_that_does_not_fit_its_values_is_named(cfg) -> None:

@@ -127,3 +127,10 @@ def test_a_missing_metrics_file_is_named(cfg, tmp_path: Path) -> None:
 def test_number_formatting() -> None:
     assert format_number(0.9) == "0.900" and format_number(480) == "480"
     assert format_number(-0.0123, signed=True) == "-0.012" and format_number(None) == "—"
+
+
+def test_lookup_walks_mappings_and_lists() -> None:
+    tree = {"a": {"ci": [0.1, 0.9], "n": 3}}
+    assert lookup(tree, "a.ci.1") == 0.9 and lookup(tree, "a.n") == 3
+    assert lookup(tree, "a.ci.2") is None and lookup(tree, "a.ci.x") is None
+    assert lookup(tree, "a.n.0") is None and lookup(tree, "b") is None

@@ -26,12 +26,16 @@ def read_metrics(path: str | Path) -> dict[str, Any]:
 
 
 def lookup(metrics: Mapping[str, Any], key: str) -> Any:
-    """The value at dotted `key` in `metrics`, or None where the path is absent."""
+    """The value at dotted `key` in `metrics`, or None where the path is absent; a part that is
+    an integer indexes a list (``dose_response.olg_error_at_paper_rate_ci.0``)."""
     node: Any = metrics
     for part in key.split("."):
-        if not isinstance(node, Mapping) or part not in node:
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, Mapping) and part in node:
+            node = node[part]
+        else:
             return None
-        node = node[part]
     return node
 
 

@@ -730,11 +730,11 @@ report:
     tolerance: 0.05
     test: Wilson 95% interval over the powered study's scenes
     diagnosis:
-      text: 'the rig''s optical approach errs by a median {flat:.1f} deg on flat piles
+      text: the rig's optical approach errs by a median {flat:.1f} deg on flat piles
         (p90 {flat90:.0f} deg) and {standing:.1f} deg on standing ones, and the dose-response
-        curve brings OLG down to the paper''s 0.64 only with {added:.1f} deg [{low:.1f},
-        {high:.1f}] of orientation error added: the paper''s open-loop arm behaves
-        like ours with about that much more approach error'
+        curve brings OLG down to the paper's 0.64 only with {added:.1f} deg [{low:.1f},
+        {high:.1f}] of orientation error added to that approach (the rig's own error
+        is the curve's 0 level, where OLG picks {at_zero:.2f})
       values:
         flat: normal_error_deg.flat.optical.median
         flat90: normal_error_deg.flat.optical.p90
@@ -742,6 +742,7 @@ report:
         added: dose_response.olg_error_at_paper_rate
         low: dose_response.olg_error_at_paper_rate_ci.0
         high: dose_response.olg_error_at_paper_rate_ci.1
+        at_zero: dose_response.olg.fitted.0
   - id: rg_beats_olg
     claim: RG beats OLG in pick success (0.92 against 0.64, paired t-test p = 0.029)
     section: Reactive Grasping Experiment (Figure 13)
@@ -823,6 +824,17 @@ report:
     better: none
     tolerance: 0.05
     test: Wilson 95% interval over the successful picks
+    diagnosis:
+      text: 'RG''s double picks are neighbours drawn along by the held part''s flux,
+        a pull the rig assumes (grasp.rig.magnet.propagation_force: no datasheet gives
+        one); {scalpel} of its {count} come with the scalpel, the lightest part, which
+        lifts a neighbour on {scalpel_rate:.2f} of its successes against {hemostat_rate:.2f}
+        for the hemostat'
+      values:
+        count: powered.false_alarms.rg.count
+        scalpel: powered_protocols.rg.per_instrument.scalpel.false_alarms
+        scalpel_rate: powered_protocols.rg.per_instrument.scalpel.false_alarm_rate
+        hemostat_rate: powered_protocols.rg.per_instrument.hemostat.false_alarm_rate
   - id: scalpel_false_alarms
     claim: 62% of all false alarms occur when picking the scalpel
     section: Reactive Grasping Experiment

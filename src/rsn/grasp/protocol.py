@@ -17,10 +17,8 @@ A scene (paper, "Reactive Grasping Protocol" and experiment):
 4. ``grasp`` (magnet on), ``lift``, ``transfer`` above the pad, ``release`` (magnet off): the
    instruments on the pad are the outcome (success: at least one; false alarm: more).
 
-Per trial: ``misalignment_deg``, the angle between the magnet face and the surface of the
-target under it at switch-on (the mean normal of the face rays' hits on the target within the
-magnet's reach, so on an edge the edge's; NaN when the face does not reach the target: no
-alignment to speak of), and
+Per trial: ``misalignment_deg``, the angle between the magnet face and the target's face at
+switch-on (NaN when the face does not reach the target: no alignment to speak of), and
 ``failure``, the first thing that went wrong (:data:`FAILURES`).
 """
 
@@ -343,14 +341,16 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
             press(effector, log, calibration, gains, tare=tare, limit=0.004)
             if protocol != "olg":  # a guarded OLG: RG's approach and press, no correction
                 corrections = servo_flush(effector, log, calibration, gains, tare=tare)
-    _, disc = effector.actual_face()
-    # Only where the face touches the target is there an alignment to speak of, and it is the
-    # alignment to the surface it touches (on an edge, the edge's).
-    touched = effector.face_contact().touched_normal(target, effector.params.magnet.reach)
+    face, disc = effector.actual_face()
+    faced = effector.face_contact()
+    under = bool(np.any((faced.bodies == target) & (faced.gaps < effector.params.magnet.reach)))
+    # Only where the face touches the target is there an alignment to speak of.
     misalignment = (
-        float("nan")
-        if touched is None
-        else float(np.degrees(angle_between(disc[:, 2], touched, unsigned_axis=True)))
+        float(
+            np.degrees(angle_between(disc[:, 2], _face_normal(client, target), unsigned_axis=True))
+        )
+        if under
+        else float("nan")
     )
     moved = np.linalg.norm(
         np.asarray(pb.getBasePositionAndOrientation(target, physicsClientId=client)[0])[:2]
@@ -372,7 +372,7 @@ def approach_and_lift(effector, protocol, calibration, grasp, approach, client, 
         "corrections": corrections,
         "contact": contact,
         "press_load_n": press_load,
-        "under": touched is not None,
+        "under": under,
         "moved": moved,
         "held_early": held_early,
         "held_top": held_top,

@@ -133,23 +133,11 @@ def face_elements(radius: float, rings: int) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass
 class FaceContact:
-    """What the face's rays see: per element the body hit (-1 none), the gap (m, inf none), the
-    hit point and the hit surface's unit normal ``(N, 3)`` (zeros where nothing is hit)."""
+    """What the face's rays see: per element the body hit (-1 none) and the gap (m, inf none)."""
 
     bodies: np.ndarray
     gaps: np.ndarray
     points: np.ndarray
-    normals: np.ndarray
-
-    def touched_normal(self, body: int, reach: float) -> np.ndarray | None:
-        """The mean unit normal ``(3,)`` of the surface of `body` within `reach` (m) of the
-        face, or None where the face is not over `body`: on a shank's edge it is the edge's
-        normal, not the broad face's."""
-        under = (self.bodies == body) & (self.gaps < reach)
-        if not under.any():
-            return None
-        mean = self.normals[under].mean(axis=0)
-        return mean / np.linalg.norm(mean)
 
 
 class EndEffector:
@@ -252,11 +240,11 @@ class EndEffector:
             collisionFilterMask=SCENE_GROUPS,
             physicsClientId=self.client,
         )
-        bodies, _, fractions, points, normals = zip(*hits, strict=True)
+        bodies, _, fractions, points, _ = zip(*hits, strict=True)
         bodies = np.array(bodies)
         gaps = np.array(fractions) * length - RAY_BACKSET
         gaps[bodies < 0] = np.inf
-        return FaceContact(bodies, gaps, np.array(points), np.array(normals))
+        return FaceContact(bodies, gaps, np.array(points))
 
     def loads(self) -> np.ndarray:
         """The four sensors' loads ``(4,)`` (N, compression > 0) at the last physics step."""

@@ -172,10 +172,14 @@ claims:
     diagnosis:
       text: >-
         RG's face meets the target at a median {rg:.1f} deg at switch-on against OLG's {olg:.1f}
-        deg, yet the two share the guarded press, which seats the disc for both
+        deg (flat piles {rg_flat:.1f} / {olg_flat:.1f} deg), yet on the paired scenes RG succeeds
+        only {difference:+.3f} more often
       values:
         rg: powered.misalignment_deg.rg.median
         olg: powered.misalignment_deg.olg.median
+        rg_flat: powered.misalignment_deg.rg.per_pose.flat.median
+        olg_flat: powered.misalignment_deg.olg.per_pose.flat.median
+        difference: powered.success.rg_minus_olg
   - id: rg_beats_olg_paper_protocol
     claim: "On the paper's protocol (10 picks per type), RG beats OLG: per-type paired one-tailed t-test p = 0.029"
     section: Reactive Grasping Experiment (Figure 13)

@@ -1653,3 +1653,6 @@ profile:
   name: full
 seed: 20170101
 jobs: 2
+executor:
+  backend: loky
+  address: local

@@ -84,8 +84,9 @@ def test_a_stage_that_reads_an_unlisted_key_fails(tmp_path: Path, compose_config
         execute(spec, reads_unlisted, config, workspace=tmp_path)
 
 
-def test_no_stage_hashes_the_worker_count() -> None:
-    """``jobs`` decides how fast, never what: a stage listing it would rerun on ``jobs=1``.
+def test_no_stage_hashes_the_worker_count_or_the_executor() -> None:
+    """``jobs`` and ``executor`` decide how fast and where, never what: a stage listing them
+    would rerun on ``jobs=1`` or on a cluster.
 
     ``check_params`` hashes the whole file, ``jobs`` too: it reruns, but its token is the same
     for every valid configuration, so nothing downstream does.
@@ -95,7 +96,8 @@ def test_no_stage_hashes_the_worker_count() -> None:
             if isinstance(key, dict):
                 assert name == "check_params", f"stage {name} hashes the whole params.yaml"
                 continue
-            assert key != "jobs" and not key.startswith("jobs."), f"stage {name} lists {key}"
+            for unhashed in ("jobs", "executor"):
+                assert key.split(".")[0] != unhashed, f"stage {name} lists {key}"
 
 
 # Wrappers that run a stage but cannot change what it writes: not DVC deps, so that editing

@@ -78,6 +78,15 @@ CASES = {
         lambda p: _set(p, "grasp.source", "robot"),
         "grasp.source=robot: must be one of 'sim', 'logs'",
     ),
+    "unknown executor": (
+        lambda p: _set(p, "executor.backend", "spark"),
+        "executor.backend=spark: must be one of 'loky', 'dask'",
+    ),
+    "scheduler without a scheme": (
+        lambda p: _set(p, "executor.address", "head:8786"),
+        "executor.address=head:8786: must be 'local' or a scheduler address such as"
+        " tcp://host:8786",
+    ),
     "unknown protocol in a list": (
         lambda p: _set(p, "grasp.protocols", ["olg", "xx"]),
         'grasp.protocols=["olg", "xx"]: must be a list of strings, each one of '

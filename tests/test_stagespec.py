@@ -107,7 +107,7 @@ def test_the_view_holds_the_listed_keys_only_read_only(tmp_path: Path) -> None:
     assert view.seed == config["seed"] and view.jobs == config["jobs"]
     assert OmegaConf.to_container(view.grasp.rig) == config["grasp"]["rig"]
     assert view.augment.recognition.use == config["augment"]["recognition"]["use"]
-    assert set(view) == {"paths", "tracking", "jobs", "seed", "grasp", "augment"}
+    assert set(view) == {"paths", "tracking", "jobs", "executor", "seed", "grasp", "augment"}
     with pytest.raises(ConfigAttributeError):
         _ = view.grasp.trials_per_instrument  # in params.yaml, not listed
     with pytest.raises(ConfigKeyError):

@@ -17,7 +17,8 @@ this module is its wrapper. It runs the stage two ways:
 Either way the whole configuration is checked against its schema first (:mod:`rsn.schema`),
 before any file is touched, and the stage sees only its own config
 (:func:`rsn.stagespec.stage_view`: the keys its ``dvc.yaml`` ``params:`` list names, plus
-``paths``, ``tracking`` and ``jobs``), runs as one
+``paths``, ``tracking``, ``jobs`` and ``executor``), runs its parallel loops where ``executor``
+says (:mod:`rsn.executor`), runs as one
 MLflow run (:mod:`rsn.tracking`) holding those params, its metrics and its artifacts, and takes
 its worker processes down with it (:mod:`rsn.guardian`). Bad input (a ``ValueError``) is one
 line on stderr, never a traceback.
@@ -39,6 +40,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from rsn import guardian, schema, tracking
 from rsn.config import CONF_DIR
+from rsn.executor import executor
 from rsn.io import remove_stale_temporaries_below
 from rsn.stagespec import StageSpec, place_paths, stage_params, stage_view, staged_inputs
 
@@ -95,7 +97,11 @@ def execute(
         "uri": tracking.store_uri(resolved["tracking"], root),
     }
     view = stage_view(resolved, spec, paths)
-    run_tags = {"rsn.jobs": str(view.get("jobs", "")), **(tags or {})}
+    run_tags = {
+        "rsn.jobs": str(view.get("jobs", "")),
+        "rsn.executor": "{backend}@{address}".format(**resolved["executor"]),
+        **(tags or {}),
+    }
     if job_dir is not None:
         run_tags["rsn.output_dir"] = str(job_dir)
     fallback = tracking.local_uri(resolved["tracking"], root)
@@ -103,7 +109,8 @@ def execute(
         spec.name, stage_params(view), view.tracking, run_tags, fallback=fallback
     ) as tracker:
         start = time.perf_counter()
-        result = run(view)
+        with executor(view):
+            result = run(view)
         wall = time.perf_counter() - start
         log.info("stage %s finished in %.1f s", spec.name, wall)
         tracker.log_metrics({**result.get("metrics", {}), "wall_time_s": wall})

@@ -22,6 +22,7 @@ import difflib
 import fnmatch
 import functools
 import json
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -53,6 +54,8 @@ class Rule:
         Bounds, inclusive unless `open_low` / `open_high`.
     choices : tuple
         The allowed values.
+    pattern : str or None
+        A regular expression a string value must match whole; `says` is what it means in words.
     nullable : bool
         ``null`` is allowed too.
     items : bool
@@ -66,13 +69,17 @@ class Rule:
     open_low: bool = False
     open_high: bool = False
     choices: tuple[Any, ...] = ()
+    pattern: str | None = None
+    says: str = ""
     nullable: bool = False
     items: bool = False
 
     def allows(self, value: Any) -> bool:
-        """Whether the scalar `value` lies in the range and among the choices."""
+        """Whether the scalar `value` lies in the range, among the choices, matches the pattern."""
         if self.choices and value not in self.choices:
             return False
+        if self.pattern is not None:
+            return isinstance(value, str) and re.fullmatch(self.pattern, value) is not None
         if self.low is not None and (value < self.low or (self.open_low and value == self.low)):
             return False
         return self.high is None or not (
@@ -81,6 +88,8 @@ class Rule:
 
     def describe(self) -> str:
         """The range and choices in words: ``>= 2``, ``in (0, 1)``, ``one of 'sim', 'logs'``."""
+        if self.pattern is not None:
+            return self.says
         if self.choices:
             return "one of " + ", ".join(repr(choice) for choice in self.choices)
         if self.low is not None and self.high is not None:
@@ -113,6 +122,11 @@ def one_of(*choices: Any) -> Rule:
     return Rule(choices=choices)
 
 
+def matching(pattern: str, says: str) -> Rule:
+    """A string matching the regular expression `pattern` whole; `says` it in words."""
+    return Rule(kind="string", pattern=pattern, says=says)
+
+
 def _profiles() -> tuple[str, ...]:
     return tuple(sorted(path.stem for path in (CONF_DIR / "profile").glob("*.yaml")))
 
@@ -122,6 +136,10 @@ def _profiles() -> tuple[str, ...]:
 RULES: dict[str, Rule] = {
     "seed": at_least(0),
     "jobs": at_least(1),
+    "executor.backend": one_of("loky", "dask"),
+    "executor.address": matching(
+        r"local|(tcp|tls|ucx)://\S+", "'local' or a scheduler address such as tcp://host:8786"
+    ),
     "profile.name": one_of(*_profiles()),
     "tracking.unreachable": one_of("fail", "local"),
     "paths.dataset_mirror": Rule(kind="string", nullable=True),
@@ -292,7 +310,7 @@ def _leaf_problem(value: Any, default: Any, key: str) -> str | None:
     for item in items:
         if kind and not _KINDS[kind](item):
             return _expected(key, default)
-        checked = [rule for rule in rules if rule.choices or _KINDS["number"](item)]
+        checked = [rule for rule in rules if rule.choices or rule.pattern or _KINDS["number"](item)]
         if not all(rule.allows(item) for rule in checked):
             return _expected(key, default)
     return None
@@ -306,7 +324,7 @@ def _expected(key: str, default: Any) -> str:
         kind = _item_kind(default or [], rules)
         words = f"a list of {_PLURAL.get(kind, f'{kind}s')}" if kind else "a list"
         words += f", each {limits}" if limits else ""
-    elif any(rule.choices for rule in rules):
+    elif any(rule.choices or rule.pattern for rule in rules):
         words = limits
     else:
         kind = _kind(default, rules)

@@ -8,8 +8,8 @@
   workspace. Under Hydra the output keys are rebased under the job folder
   (:func:`place_paths`), so a Hydra run, single or ``-m``, never writes the DVC workspace.
 * **what the stage reads.** The stage receives a read-only view of the configuration holding
-  only the keys its ``params:`` list names, plus ``paths``, ``tracking`` and ``jobs``
-  (:func:`stage_view`); reading any other key raises.
+  only the keys its ``params:`` list names, plus ``paths``, ``tracking``, ``jobs`` and
+  ``executor`` (:func:`stage_view`); reading any other key raises.
 """
 
 from __future__ import annotations
@@ -26,9 +26,10 @@ from omegaconf import DictConfig, OmegaConf
 from rsn.config import CONF_DIR
 
 DVC_YAML = CONF_DIR.parent / "dvc.yaml"
-# Keys every stage receives whatever it lists: where files are, the MLflow store and the worker
-# count. None of them is a hashed param: they decide where and how fast, never what is written.
-ALWAYS = ("paths", "tracking", "jobs")
+# Keys every stage receives whatever it lists: where files are, the MLflow store, the worker
+# count and where the workers run. None of them is a hashed param: they decide where and how
+# fast, never what is written.
+ALWAYS = ("paths", "tracking", "jobs", "executor")
 _PATH_KEY = re.compile(r"\$\{\s*paths\.([A-Za-z0-9_]+)\s*\}")
 
 

@@ -71,7 +71,6 @@ def _run_all(stage_config, raw_root: Path, out: Path, where: dict, jobs: int) ->
     return _digests(out / "data", out / "reports")
 
 
-@pytest.mark.slow
 def test_every_backend_writes_the_same_bytes(stage_config, raw_root, tmp_path):
     runs = {
         name: _run_all(stage_config, raw_root, tmp_path / name, where, jobs)

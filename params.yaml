@@ -1656,3 +1656,6 @@ profile:
   name: full
 seed: 20170101
 jobs: 2
+executor:
+  backend: loky
+  address: local

@@ -110,6 +110,8 @@ _WRAPPERS = {
     "rsn/__init__.py",
     "rsn/stagespec.py",
     "rsn/guardian.py",
+    # Where the parallel loops run; tests/test_executor.py holds their outputs byte-identical.
+    "rsn/executor.py",
     # Checks the configuration before a stage runs, and cannot change what it writes; it is a
     # dep of check_params, the stage that reruns when the schema changes.
     "rsn/schema.py",

@@ -42,7 +42,8 @@ def test_the_area_under_the_curve_sees_a_reversed_order(tmp_path):
         ("1,1,2,1\n", "row 2: standing=2: must be 0 or 1"),
         ("1,1,0,1\n1,2,yes,1\n", "row 3: standing=.yes.: must be 0 or 1"),
         ("1,1,0,1\n1,1,1,1\n", "row 3: pile listed twice"),
-        ("3,1,0,1\n", "row 2: original 3 has no pile 1"),
+        ("1,1,0,1\n2,3,0,1\n", "row 3: original 2 has no pile 3"),
+        ("3,1,0,1\n", "labels.csv: no label of an original in the segmentation set"),
     ],
 )
 def test_a_bad_label_file_names_its_row(tmp_path, text, message):
@@ -62,3 +63,12 @@ def test_the_committed_labels_are_60_distinct_piles_labelled_0_or_1():
     labels = pd.read_csv("labels/real_pile_poses.csv")
     assert len(labels) == 60 and not labels.duplicated(["original", "pile"]).any()
     assert set(np.unique(labels[["standing", "certain"]])) <= {0, 1}
+
+
+def test_labels_of_originals_outside_the_set_are_left_out(tmp_path):
+    """A profile's subset of the dataset (smoke: originals 1-6) keeps the labels it can judge;
+    a bad pile after a left-out row is still named by its row in the file."""
+    labels = read_labels(_write(tmp_path, "3,1,0,1\n1,2,1,1\n7,4,0,1\n2,2,1,1\n"), PILES)
+    assert list(zip(labels["original"], labels["pile"], strict=True)) == [(1, 2), (2, 2)]
+    with pytest.raises(ValueError, match="row 4: original 2 has no pile 5"):
+        read_labels(_write(tmp_path, "3,1,0,1\n1,2,1,1\n2,5,0,1\n"), PILES)

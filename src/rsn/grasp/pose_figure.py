@@ -104,11 +104,15 @@ def run(cfg: DictConfig) -> dict:
 def read_labels(path: str | Path, piles: pd.DataFrame) -> pd.DataFrame:
     """The hand labels at `path` joined to the real piles' ``sigma_h`` (`piles`).
 
+    Labels of originals that `piles` does not hold at all (a profile's subset of the dataset,
+    ``augment.segmentation.originals``) are left out; the rest must match a pile.
+
     Raises
     ------
     ValueError
         Naming `path` and the row: a missing file or column, a 0/1 column holding anything
-        else, a pile listed twice or one the dataset's unrotated frames do not have.
+        else, a pile listed twice, one its original's unrotated frame does not have, or no label
+        left at all.
     """
     path = Path(path)
     if not path.is_file():
@@ -128,13 +132,18 @@ def read_labels(path: str | Path, piles: pd.DataFrame) -> pd.DataFrame:
     if twice.any():
         row = int(np.flatnonzero(twice)[0])
         raise ValueError(f"{path} row {row + 2}: pile listed twice")
-    joined = labels.merge(piles, on=["original", "pile"], how="left")
+    inside = labels["original"].isin(set(piles["original"]))
+    if not inside.any():
+        raise ValueError(f"{path}: no label of an original in the segmentation set")
+    # The file's row numbers (header = row 1) survive the merge for the error line.
+    rows = np.flatnonzero(inside) + 2
+    joined = labels[inside].merge(piles, on=["original", "pile"], how="left")
     unknown = joined["sigma_h"].isna()
     if unknown.any():
-        row = int(np.flatnonzero(unknown)[0])
+        at = int(np.flatnonzero(unknown)[0])
         raise ValueError(
-            f"{path} row {row + 2}: original {joined['original'].iloc[row]} has no pile "
-            f"{joined['pile'].iloc[row]} in the unrotated frames"
+            f"{path} row {rows[at]}: original {joined['original'].iloc[at]} has no pile "
+            f"{joined['pile'].iloc[at]} in the unrotated frames"
         )
     return joined.astype({"standing": int, "certain": int}).astype(
         {"standing": bool, "certain": bool}

@@ -17,10 +17,10 @@ this module is its wrapper. It runs the stage two ways:
 Either way the whole configuration is checked against its schema first (:mod:`rsn.schema`),
 before any file is touched, and the stage sees only its own config
 (:func:`rsn.stagespec.stage_view`: the keys its ``dvc.yaml`` ``params:`` list names, plus
-``paths``, ``tracking``, ``jobs`` and ``executor``), runs its parallel loops where ``executor``
-says (:mod:`rsn.executor`), runs as one
-MLflow run (:mod:`rsn.tracking`) holding those params, its metrics and its artifacts, and takes
-its worker processes down with it (:mod:`rsn.guardian`). Bad input (a ``ValueError``) is one
+``paths``, ``tracking``, ``jobs`` and ``executor``), runs as one MLflow run
+(:mod:`rsn.tracking`) holding those params, its metrics and its artifacts, with its parallel
+loops where ``executor`` says (:mod:`rsn.executor`), and takes its worker processes down with
+it (:mod:`rsn.guardian`). Bad input (a ``ValueError``) is one
 line on stderr, never a traceback.
 """
 

@@ -61,6 +61,8 @@ def executor(cfg: Mapping[str, Any]) -> Iterator[Any]:
         return
     from distributed import Client, LocalCluster
 
+    # The scheduler runs in this process: its per-connection INFO lines would bury the stage's.
+    logging.getLogger("distributed").setLevel(logging.WARNING)
     address, jobs = settings["address"], int(cfg["jobs"])
     with ExitStack() as stack:
         if address == "local":

@@ -48,8 +48,9 @@ def _digests(*folders: Path) -> dict[str, str]:
 
 def _run_all(stage_config, raw_root: Path, out: Path, where: dict, jobs: int) -> dict:
     """The smoke profile's augment_segmentation, segment_proposed, grasp_sensing_bench,
-    grasp_calibrate_sigma and grasp_simulate (the last two on fewer scenes), every output under
-    `out` (the depth camera: the committed grasp_depth_model fit); their digests."""
+    grasp_calibrate_sigma and grasp_simulate (the bench and the simulation on fewer probes and
+    scenes), every output under `out` (the depth camera: the committed grasp_depth_model fit);
+    their digests."""
     paths = (f"paths.data={out / 'data'}", f"paths.reports={out / 'reports'}")
     configs = [
         (augment_segmentation, stage_config("augment_segmentation", *paths)),

@@ -105,9 +105,10 @@ def test_a_killed_dask_worker_is_retried_and_the_output_is_the_same(stage_config
         killer.start()
         sensing_bench.run(bench(tmp_path / "dask"))
         killer.join(timeout=5)
-    assert len(killed) == 1 and killed[0] in pids.values()
-    with pytest.raises(ProcessLookupError):
-        os.kill(killed[0], 0)
+        client.wait_for_workers(2, timeout=30)
+        after = client.run(os.getpid)
+    # One worker was killed and a new process took its place.
+    assert len(killed) == 1 and killed[0] in pids.values() and killed[0] not in after.values()
     assert _digests(tmp_path / "dask/data", tmp_path / "dask/reports") == _digests(
         tmp_path / "loky/data", tmp_path / "loky/reports"
     )

@@ -11,7 +11,7 @@ import yaml
 from omegaconf import OmegaConf
 
 from rsn.config import CONF_DIR
-from rsn.report.claims import KINDS, run
+from rsn.report.claims import KINDS, diagnosis_values, run
 from rsn.report.metrics import lookup, read_metrics
 from rsn.report.verdicts import NOT_REPRODUCED, REPRODUCED
 
@@ -60,9 +60,8 @@ def _evidence(claims: list[dict], *, holds: bool) -> dict[str, dict]:
             if claim.get("p"):
                 _set(tree, claim["p"], 0.001 if holds else 0.5)
     for claim in claims:  # a file only a diagnosis reads exists, its values unmeasured
-        for where in claim.get("diagnosis", {}).get("values", {}).values():
-            if isinstance(where, dict) and "metrics" in where:
-                files.setdefault(where["metrics"], {})
+        for path, _ in diagnosis_values(claim).values():
+            files.setdefault(path, {})
     return files
 
 
@@ -94,9 +93,9 @@ def test_every_claim_is_well_formed_and_its_metrics_file_a_dep_of_the_stage(cfg)
         for dep in stage["deps"]
     }
     for claim in claims:
-        values = claim.get("diagnosis", {}).get("values", {}).values()
-        for check in [claim, *claim.get("checks", []), *(v for v in values if isinstance(v, dict))]:
-            path = check.get("metrics")
+        paths = [check.get("metrics") for check in [claim, *claim.get("checks", [])]]
+        paths += [path for path, _ in diagnosis_values(claim).values()]
+        for path in paths:
             assert path is None or path in deps, f"claim {claim['id']}: {path} is no dep"
 
 
@@ -178,12 +177,7 @@ def test_every_configured_diagnosis_fits_its_values(cfg) -> None:
     diagnosed = [claim for claim in claims if "diagnosis" in claim]
     assert diagnosed
     for claim in diagnosed:
-        for where in claim["diagnosis"]["values"].values():
-            path, key = (
-                (where.get("metrics", claim.get("metrics")), where["key"])
-                if isinstance(where, dict)
-                else (claim.get("metrics"), where)
-            )
+        for path, key in diagnosis_values(claim).values():
             tree = files.setdefault(path, {})
             *parents, leaf = key.split(".")
             if lookup(tree, key) is not None:  # the claim's own evidence keeps its value

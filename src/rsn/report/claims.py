@@ -132,18 +132,25 @@ def judge(claim: Mapping[str, Any], read: Any) -> dict[str, Any]:
     }
 
 
+def diagnosis_values(claim: Mapping[str, Any]) -> dict[str, tuple[str | None, str]]:
+    """Where each field of the claim's diagnosis is read: name -> (metrics file, dotted key);
+    a bare key is in the claim's own metrics file, ``{metrics, key}`` names another."""
+    values = claim.get("diagnosis", {}).get("values", {})
+    return {
+        name: (where.get("metrics", claim.get("metrics")), where["key"])
+        if isinstance(where, Mapping)
+        else (claim.get("metrics"), where)
+        for name, where in values.items()
+    }
+
+
 def _diagnosis(claim: Mapping[str, Any], read: Any) -> str | None:
     # The claim's diagnosis sentence with its numbers filled in from the metrics files.
     diagnosis = claim.get("diagnosis")
     if diagnosis is None:
         return None
     values = {}
-    for name, where in diagnosis.get("values", {}).items():
-        path, key = (
-            (where.get("metrics", claim.get("metrics")), where["key"])
-            if isinstance(where, Mapping)
-            else (claim.get("metrics"), where)
-        )
+    for name, (path, key) in diagnosis_values(claim).items():
         value = number(read(path, key))
         if value is None:
             return f"{key} was not measured"

@@ -4,7 +4,6 @@ Dask LocalCluster, also when a Dask worker is killed mid-study."""
 
 from __future__ import annotations
 
-import hashlib
 import os
 import shutil
 import signal
@@ -12,6 +11,7 @@ import threading
 from pathlib import Path
 
 import pytest
+from digests import output_digests
 
 from rsn.augment import augment_segmentation
 from rsn.executor import executor
@@ -34,16 +34,6 @@ BENCH = (
     "grasp.bench.instrument_tilts_deg=[10]",
     "grasp.bench.instrument_azimuths=[0]",
 )
-
-
-def _digests(*folders: Path) -> dict[str, str]:
-    # Keyed by the path below each folder's parent (the run's own folder): data/..., reports/...
-    return {
-        str(path.relative_to(folder.parent)): hashlib.sha256(path.read_bytes()).hexdigest()
-        for folder in folders
-        for path in sorted(folder.rglob("*"))
-        if path.is_file()
-    }
 
 
 def _run_all(stage_config, raw_root: Path, out: Path, where: dict, jobs: int) -> dict:
@@ -69,7 +59,7 @@ def _run_all(stage_config, raw_root: Path, out: Path, where: dict, jobs: int) ->
         for module, cfg in configs:
             module.run(cfg)
     raw.unlink()
-    return _digests(out / "data", out / "reports")
+    return output_digests(out)
 
 
 def test_every_backend_writes_the_same_bytes(stage_config, raw_root, tmp_path):
@@ -109,9 +99,7 @@ def test_a_killed_dask_worker_is_retried_and_the_output_is_the_same(stage_config
         after = client.run(os.getpid)
     # One worker was killed and a new process took its place.
     assert len(killed) == 1 and killed[0] in pids.values() and killed[0] not in after.values()
-    assert _digests(tmp_path / "dask/data", tmp_path / "dask/reports") == _digests(
-        tmp_path / "loky/data", tmp_path / "loky/reports"
-    )
+    assert output_digests(tmp_path / "dask") == output_digests(tmp_path / "loky")
 
 
 def test_an_unreachable_scheduler_is_one_line_naming_the_key() -> None:

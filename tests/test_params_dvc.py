@@ -9,7 +9,6 @@ line naming the key, and leave every output and report byte-identical.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import subprocess
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from digests import output_digests
 from test_schema import _mutations
 
 pytestmark = pytest.mark.slow
@@ -27,15 +27,6 @@ DVC_FUZZ_COUNT = 12
 
 def _sh(args: list[str], cwd: Path, env: dict[str, str]) -> subprocess.CompletedProcess[str]:
     return subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
-
-
-def _digests(root: Path) -> dict[str, str]:
-    return {
-        str(path.relative_to(root)): hashlib.sha256(path.read_bytes()).hexdigest()
-        for folder in ("data", "reports")
-        for path in sorted((root / folder).rglob("*"))
-        if path.is_file()
-    }
 
 
 @pytest.fixture(scope="module")
@@ -84,10 +75,10 @@ def committed_workspace(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path,
 
 
 def _repro_fails(work: Path, env: dict[str, str], *args: str) -> str:
-    before = _digests(work)
+    before = output_digests(work)
     done = _sh(["dvc", *(args or ("repro",))], work, env)
     assert done.returncode != 0, done.stdout[-2000:]
-    assert _digests(work) == before, "an output or report changed"
+    assert output_digests(work) == before, "an output or report changed"
     return next(line for line in done.stderr.splitlines() if ": error: " in line)
 
 

@@ -1348,7 +1348,7 @@ report:
     - label: worst strongest lighting cell accuracy (chosen)
       paper: null
       key: chosen.goal.lighting_strongest_worst.accuracy
-    - label: clean accuracy, robust method (before issue 23)
+    - label: clean accuracy, robust method (before the shadow-aware one)
       paper: null
       key: methods.robust.clean.accuracy
     - label: worst middle-strength lighting cell accuracy, robust (before)
@@ -1408,10 +1408,10 @@ report:
     - label: label mean IoU vs image_rotated
       paper: null
       key: vs_published.label_mean_iou.mean
-  - name: 'Clearing a whole tray (issue 13, beyond the paper): the Figure 12 tray
-      of 31 instruments picked until empty or 3 x 31 attempts, paired trays per protocol;
-      95% percentile-bootstrap intervals over trays. Double picks per clearing attempt
-      are the tray''s false alarms per successful pick.'
+  - name: 'Clearing a whole tray (beyond the paper): the Figure 12 tray of 31 instruments
+      picked until empty or 3 x 31 attempts, paired trays per protocol; 95% percentile-bootstrap
+      intervals over trays. Double picks per clearing attempt are the tray''s false
+      alarms per successful pick.'
     metrics: reports/grasp/tray.json
     config: grasp.tray
     rows:

@@ -65,7 +65,7 @@ def main() -> None:
     rule = DuplicateRule.from_config(
         OmegaConf.load(ROOT / "params.yaml").augment.recognition.duplicates
     )
-    # The rule before issue 12.4: translation only, 12 px.
+    # The earlier rule: translation only, 12 px.
     narrow = replace(rule, iou=0.85, max_shift=12, max_angle=0.0, mirror=False)
     found = {}
 

@@ -36,7 +36,7 @@ recognition:
   # its centroid by -max_angle..max_angle degrees in steps of angle_step, then moved by at most
   # max_shift px on each axis. Across classes: grey 64x48 thumbnails correlating >= cross_class.
   # IoUs of the published originals form a continuum (no gap) from 1 down; 0.75 merges the
-  # same-pose pairs named in issue 12.4 (scalpel 7/9 0.90, Babcock 7/10 0.79, scissors 1/15
+  # same-pose pairs (scalpel 7/9 0.90, Babcock 7/10 0.79, scissors 1/15
   # 0.77), the next pair is 0.73.
   duplicates:
     foreground_threshold: 30

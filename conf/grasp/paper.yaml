@@ -255,7 +255,7 @@ bench:
   instrument_azimuths: [0, 90]
   goal_max_tilt_deg: 20
 
-# Clearing a whole tray (issue 13; rsn.grasp.tray_clear): the Figure 12 tray of 31 instruments,
+# Clearing a whole tray (rsn.grasp.tray_clear): the Figure 12 tray of 31 instruments,
 # `trays` seeded trays, each cleared under every protocol from the same settled start (paired).
 # The next pile: fewest failures in a row, then the highest (rsn.grasp.tray_scene).
 tray:

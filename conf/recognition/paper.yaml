@@ -17,13 +17,13 @@ folds: 5
 #   shading robust, unless the smooth field misses a shadow's worth of the pad's light (a
 #           `shading_window_px` median at 1/`shading_scale` size, which keeps shadow edges):
 #           then the picture is RELIT, divided per channel by that light (enlarged
-#           edge-aware) times a fixed grey, so a cast shadow leaves a uniform pad (issue 23);
+#           edge-aware) times a fixed grey, so a cast shadow leaves a uniform pad;
 #           MOG2 learns that pad, and R is cut from the relit picture.
 # `robust` is the method that recognize_robustness's nested selection (inner grouped CV of each
 # outer fold's training folds, mean accuracy over its perturbation grid) chose in all 5 outer
-# folds (issue 12's grid, candidates ring and robust): the procedure "choose on training
+# folds (the framing grid's candidates ring and robust): the procedure "choose on training
 # folds", applied to all the data. `ring` is the earlier reconstruction (its table is in the
-# README); `shading` is issue 23's candidate, not the default until a full run's nested choice
+# README); `shading` is the shadow-aware candidate, not the default until a full run's nested choice
 # and recognize_evaluate say so.
 background:
   method: robust
@@ -35,7 +35,7 @@ background:
   iterations: 2
   # robust and shading: side of the median filter the picture passes before the model.
   denoise_px: 5
-  # shading only (issue 23): the picture is divided by its own light, a median of this side
+  # shading only: the picture is divided by its own light, a median of this side
   # (px) computed on the picture shrunk `shading_scale` times. 41 px is over twice the widest
   # instrument part (~15 px, the box joints) and below the shadows (>= 0.2 of the pad's side).
   shading_window_px: 41
@@ -110,8 +110,8 @@ bootstrap:
 # Stage recognize_robustness: the search's best feature with its classifier, trained on clean
 # training folds, scored on perturbed test images (rsn.recognition.perturb), for every
 # background `candidates` method and for the one chosen per outer fold by `inner_folds`-fold
-# grouped CV of its training folds (the first candidate wins ties). `ring` (issue 12's before)
-# left the candidates with issue 23: every candidate costs the whole grid, and the stage's
+# grouped CV of its training folds (the first candidate wins ties). `ring` (the earlier default)
+# left the candidates when the lighting cells came: every candidate costs the whole grid, and the stage's
 # budget (4 min) holds two; its last table is in the README.
 robustness:
   candidates: [robust, shading]
@@ -120,7 +120,7 @@ robustness:
   inner_folds: 3
   # Strengths, mild to strong; the middle one is the goal's "middle strength".
   # pad_*, translate, crop: px; zoom_*, brightness: factor; gamma: exponent; blur: sigma px;
-  # jpeg: quality; noise: sigma in grey levels. The light of a robot cell (issue 23), the
+  # jpeg: quality; noise: sigma in grey levels. The light of a robot cell, the
   # geometry drawn per image from `seed`: shadow_*: darkening under a cast shadow (half-plane,
   # band or ellipse; a step or a 6-12 px penumbra); gradient: the light's fall across the pad;
   # specular: a highlight's peak on the steel (x 255 grey levels); colour_temp: red and blue
@@ -142,7 +142,7 @@ robustness:
     gradient: [0.2, 0.4, 0.6]
     specular: [0.3, 0.6, 1.0]
     colour_temp: [0.05, 0.1, 0.2]
-  # issues 12 and 23's goals, checked in robustness.json (not paper numbers): every padding
+  # the framing and lighting goals, checked in robustness.json (not paper numbers): every padding
   # cell, every middle strength (lighting too), the strongest of every lighting kind, clean.
   goal:
     padding_kinds: [pad_replicate, pad_flat]

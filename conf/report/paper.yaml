@@ -165,7 +165,7 @@ experiments:
       - {label: "worst middle-strength cell accuracy (chosen)", paper: null, key: chosen.goal.middle_worst.accuracy}
       - {label: "worst middle-strength lighting cell accuracy (chosen)", paper: null, key: chosen.goal.lighting_middle_worst.accuracy}
       - {label: "worst strongest lighting cell accuracy (chosen)", paper: null, key: chosen.goal.lighting_strongest_worst.accuracy}
-      - {label: "clean accuracy, robust method (before issue 23)", paper: null, key: methods.robust.clean.accuracy}
+      - {label: "clean accuracy, robust method (before the shadow-aware one)", paper: null, key: methods.robust.clean.accuracy}
       - {label: "worst middle-strength lighting cell accuracy, robust (before)", paper: null, key: methods.robust.goal.lighting_middle_worst.accuracy}
       - {label: "worst strongest lighting cell accuracy, robust (before)", paper: null, key: methods.robust.goal.lighting_strongest_worst.accuracy}
   - name: "Pose estimation on the dataset's real piles: the flat/standing call (sigma_h > sigma_ref) against 60 hand-labelled piles (labels/README.md); Wilson 95% intervals"
@@ -191,7 +191,7 @@ experiments:
       - {label: "colour PSNR vs image_rotated (dB, mean)", paper: null, key: vs_published.color_psnr_db.mean}
       - {label: "label mean IoU vs image_rotated", paper: null, key: vs_published.label_mean_iou.mean}
 # Every figure of the paper that the pipeline reproduces (S*: our additions).
-  - name: "Clearing a whole tray (issue 13, beyond the paper): the Figure 12 tray of 31 instruments picked until empty or 3 x 31 attempts, paired trays per protocol; 95% percentile-bootstrap intervals over trays. Double picks per clearing attempt are the tray's false alarms per successful pick."
+  - name: "Clearing a whole tray (beyond the paper): the Figure 12 tray of 31 instruments picked until empty or 3 x 31 attempts, paired trays per protocol; 95% percentile-bootstrap intervals over trays. Double picks per clearing attempt are the tray's false alarms per successful pick."
     metrics: ${paths.grasp_tray}
     config: grasp.tray
     rows:

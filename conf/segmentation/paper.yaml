@@ -45,7 +45,7 @@ baselines:
   # Frames (of the comparison set) whose masks are kept and drawn in the example figure.
   examples: 4
   grabcut:
-    # Working resolution (1: the full frame; at 0.5 grabCut loses ~0.1 max F1, issue 11).
+    # Working resolution (1: the full frame; at 0.5 grabCut loses ~0.1 max F1).
     scale: 1.0
     # Swept for the PR curve: radius (px) of the marker disc at each pile's centroid pixel.
     # Below ~4 px grabCut's foreground model has too few pixels to grow.
@@ -57,7 +57,7 @@ baselines:
     # Working resolution of every snake (lengths below are full-resolution px, sigmas working
     # px). 0.5, not 1: at full resolution a contour must travel twice as many pixels on four
     # times as many, ~8x the cost, and the geodesic snake scored the same there (0.56-0.58
-    # against 0.57 at 0.5, issue 11).
+    # against 0.57 at 0.5).
     scale: 0.5
     # Candidates, chosen per outer fold on its training frames; each has the same number of
     # operating points (its swept list), which trace the PR curve.

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from rsn.report.metrics import lookup
+from rsn.report.provenance import stage_table
 from rsn.report.render import format_number
 from rsn.report.report import run
 
@@ -134,3 +135,32 @@ def test_lookup_walks_mappings_and_lists() -> None:
     assert lookup(tree, "a.ci.1") == 0.9 and lookup(tree, "a.n") == 3
     assert lookup(tree, "a.ci.2") is None and lookup(tree, "a.ci.x") is None
     assert lookup(tree, "a.n.0") is None and lookup(tree, "b") is None
+
+
+def test_the_stage_table_takes_the_run_that_wrote_the_workspace(tmp_path: Path, monkeypatch):
+    import mlflow
+
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    monkeypatch.delenv("MLFLOW_TRACKING_URI", raising=False)
+    client = mlflow.MlflowClient(uri)
+    experiment = client.create_experiment("rsn")
+    workspace = client.create_run(experiment, tags={"dvc.stage": "grasp_simulate"})
+    client.log_metric(workspace.info.run_id, "wall_time_s", 300.0)
+    client.set_terminated(workspace.info.run_id)
+    hydra = client.create_run(
+        experiment, tags={"dvc.stage": "grasp_simulate", "rsn.output_dir": str(tmp_path / "job")}
+    )
+    client.log_metric(hydra.info.run_id, "wall_time_s", 900.0)
+    client.set_terminated(hydra.info.run_id)
+    dvc_yaml = tmp_path / "dvc.yaml"
+    dvc_yaml.write_text("stages:\n  grasp_simulate: {cmd: x}\n  report: {cmd: y}\n")
+    monkeypatch.chdir(tmp_path)
+    rows = stage_table(dvc_yaml, {"enabled": True, "uri": uri, "experiment": "rsn"})
+    assert rows == [
+        {
+            "stage": "grasp_simulate",
+            "dvc_out_md5": "—",
+            "mlflow_run": workspace.info.run_id,
+            "wall_time_s": format_number(300.0),
+        }
+    ]

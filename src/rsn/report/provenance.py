@@ -67,7 +67,7 @@ def _git(*args: str) -> str:
 
 def stage_table(dvc_yaml: str | Path, tracking: Mapping[str, Any]) -> list[dict[str, str]]:
     """Per stage of `dvc_yaml` before the report: its DVC lock hash, its latest finished MLflow
-    run id and its wall time."""
+    run id that wrote the workspace (not a Hydra run's job folder) and its wall time."""
     stages = [
         stage
         for stage in yaml.safe_load(Path(dvc_yaml).read_text(encoding="utf-8"))["stages"]
@@ -112,6 +112,7 @@ def _latest_runs(tracking: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     latest: dict[str, dict[str, Any]] = {}
     for run in runs:
         stage = run.data.tags.get("dvc.stage")
-        if stage and stage not in latest:
+        # A Hydra run wrote its job folder (rsn.output_dir), not the outputs reported here.
+        if stage and stage not in latest and "rsn.output_dir" not in run.data.tags:
             latest[stage] = {"run_id": run.info.run_id, **run.data.metrics}
     return latest

@@ -15,7 +15,7 @@ help: ## List the targets
 $(STAMP): pyproject.toml requirements.lock
 	test -d $(VENV) || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q -c requirements.lock -e '.[dev]'
-	$(BIN)/python -m rsn.plots >/dev/null
+	$(BIN)/python -m rsn.pipeline.plots >/dev/null
 	touch $(STAMP)
 
 install: $(STAMP) ## Create .venv and install rsn with its pinned dependencies
@@ -44,7 +44,7 @@ format: $(STAMP) ## Apply ruff's fixes and formatting
 	ruff format .
 
 params: $(STAMP) ## Compose conf/ into params.yaml (what `dvc exp run -S` does)
-	python -m rsn.config
+	python -m rsn.pipeline.config
 
 lock: $(STAMP) ## Re-freeze every installed version into requirements.lock
 	pip freeze --exclude-editable > requirements.lock
@@ -53,7 +53,7 @@ bench: $(STAMP) ## Run the benchmarks in bench/
 	python -m bench
 
 plots: $(STAMP) ## Render every DVC plot into dvc_plots/index.html, offline
-	test -f $(PLOTS_TEMPLATE) || python -m rsn.plots
+	test -f $(PLOTS_TEMPLATE) || python -m rsn.pipeline.plots
 	dvc plots show
 
 .PHONY: help install repro smoke test test-all test-workspace lint format params lock bench plots

@@ -8,8 +8,8 @@ stages:
     cmd: python stages/check_params.py --params params.yaml
     deps:
       - stages/check_params.py
-      - src/rsn/check_params.py
-      - src/rsn/schema.py
+      - src/rsn/pipeline/check_params.py
+      - src/rsn/pipeline/schema.py
       - conf
     params:
       - params.yaml:
@@ -418,26 +418,27 @@ stages:
   grasp_depth_model:
     cmd: python stages/grasp_depth_model.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_depth_model.py
-      - src/rsn/grasp/grasp_depth_model.py
-      - src/rsn/grasp/depth_statistics.py
-      - src/rsn/grasp/depth_model.py
-      - src/rsn/grasp/depth_figure.py
-      - src/rsn/grasp/camera.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/pose.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
       - src/rsn/augment/labelme.py
       - src/rsn/augment/segmentation_set.py
       - src/rsn/figures.py
+      - src/rsn/grasp/figures/depth.py
+      - src/rsn/grasp/grasp_depth_model.py
+      - src/rsn/grasp/perception/camera.py
+      - src/rsn/grasp/perception/depth_model.py
+      - src/rsn/grasp/perception/depth_statistics.py
+      - src/rsn/grasp/perception/pose.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
       - src/rsn/images.py
       - src/rsn/seeding.py
+      - ${paths.params_check}
       - ${paths.raw}
     params:
       - seed
@@ -455,20 +456,21 @@ stages:
   grasp_calibrate_sigma:
     cmd: python stages/grasp_calibrate_sigma.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_calibrate_sigma.py
-      - src/rsn/grasp/calibrate_sigma.py
-      - src/rsn/grasp/camera.py
-      - src/rsn/grasp/depth_model.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/pose.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
+      - src/rsn/grasp/grasp_calibrate_sigma.py
+      - src/rsn/grasp/perception/camera.py
+      - src/rsn/grasp/perception/depth_model.py
+      - src/rsn/grasp/perception/pose.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
       - src/rsn/seeding.py
+      - ${paths.params_check}
       - ${paths.grasp_depth_model}
     params:
       - seed
@@ -485,21 +487,22 @@ stages:
   grasp_sensing_bench:
     cmd: python stages/grasp_sensing_bench.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_sensing_bench.py
-      - src/rsn/grasp/sensing_bench.py
-      - src/rsn/grasp/calibration.py
-      - src/rsn/grasp/control.py
-      - src/rsn/grasp/forces.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
-      - src/rsn/grasp/traces.py
+      - src/rsn/grasp/analysis/traces.py
+      - src/rsn/grasp/control/forces.py
+      - src/rsn/grasp/control/motions.py
+      - src/rsn/grasp/control/sensor_calibration.py
+      - src/rsn/grasp/grasp_sensing_bench.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
       - src/rsn/seeding.py
+      - ${paths.params_check}
     params:
       - seed
       - grasp.rig
@@ -512,27 +515,28 @@ stages:
   grasp_simulate:
     cmd: python stages/grasp_simulate.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_simulate.py
-      - src/rsn/grasp/simulate.py
-      - src/rsn/grasp/protocol.py
-      - src/rsn/grasp/adaptive.py
-      - src/rsn/grasp/sigma.py
-      - src/rsn/grasp/calibration.py
-      - src/rsn/grasp/camera.py
-      - src/rsn/grasp/depth_model.py
-      - src/rsn/grasp/control.py
-      - src/rsn/grasp/forces.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/pose.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
-      - src/rsn/grasp/traces.py
+      - src/rsn/grasp/analysis/sigma_ref.py
+      - src/rsn/grasp/analysis/traces.py
+      - src/rsn/grasp/control/adaptive.py
+      - src/rsn/grasp/control/forces.py
+      - src/rsn/grasp/control/motions.py
+      - src/rsn/grasp/control/sensor_calibration.py
+      - src/rsn/grasp/grasp_simulate.py
+      - src/rsn/grasp/perception/camera.py
+      - src/rsn/grasp/perception/depth_model.py
+      - src/rsn/grasp/perception/pose.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
+      - src/rsn/grasp/studies/paired_scene.py
       - src/rsn/seeding.py
+      - ${paths.params_check}
       - ${paths.grasp_sigma}
       - ${paths.grasp_depth_model}
     params:
@@ -563,8 +567,8 @@ stages:
     deps:
       - ${paths.params_check}
       - stages/grasp_check_logs.py
-      - src/rsn/grasp/check_logs.py
-      - src/rsn/grasp/traces.py
+      - src/rsn/grasp/grasp_check_logs.py
+      - src/rsn/grasp/analysis/traces.py
       - ${grasp.logs}
     params:
       - grasp.source
@@ -582,16 +586,16 @@ stages:
       - stages/grasp_analyse.py
       - src/rsn/figures.py
       - src/rsn/grasp/grasp_analyse.py
-      - src/rsn/grasp/comparison.py
-      - src/rsn/grasp/figure8.py
-      - src/rsn/grasp/figures.py
-      - src/rsn/grasp/outcomes.py
-      - src/rsn/grasp/sensing_errors.py
-      - src/rsn/grasp/statistics.py
-      - src/rsn/grasp/summary.py
-      - src/rsn/grasp/traces.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/pose.py
+      - src/rsn/grasp/analysis/comparison.py
+      - src/rsn/grasp/analysis/contact_peaks.py
+      - src/rsn/grasp/figures/grasping.py
+      - src/rsn/grasp/analysis/outcomes.py
+      - src/rsn/grasp/analysis/sensing_errors.py
+      - src/rsn/stats.py
+      - src/rsn/grasp/analysis/protocol_summary.py
+      - src/rsn/grasp/analysis/traces.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/perception/pose.py
       - src/rsn/seeding.py
       - ${paths.grasp_logs_check}
       - ${paths.grasp_traces}
@@ -627,33 +631,34 @@ stages:
   grasp_tray:
     cmd: python stages/grasp_tray.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_tray.py
-      - src/rsn/grasp/grasp_tray.py
-      - src/rsn/grasp/tray_scene.py
-      - src/rsn/grasp/tray_clear.py
-      - src/rsn/grasp/tray_metrics.py
-      - src/rsn/grasp/tray_figures.py
       - src/rsn/figures.py
+      - src/rsn/grasp/analysis/sigma_ref.py
+      - src/rsn/grasp/analysis/traces.py
+      - src/rsn/grasp/analysis/tray_metrics.py
+      - src/rsn/grasp/control/adaptive.py
+      - src/rsn/grasp/control/forces.py
+      - src/rsn/grasp/control/motions.py
+      - src/rsn/grasp/control/sensor_calibration.py
+      - src/rsn/grasp/figures/tray.py
+      - src/rsn/grasp/grasp_tray.py
+      - src/rsn/grasp/perception/camera.py
+      - src/rsn/grasp/perception/depth_model.py
+      - src/rsn/grasp/perception/pose.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/full_tray.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
+      - src/rsn/grasp/studies/paired_scene.py
+      - src/rsn/grasp/studies/tray_clearing.py
       - src/rsn/io.py
-      - src/rsn/grasp/protocol.py
-      - src/rsn/grasp/adaptive.py
-      - src/rsn/grasp/sigma.py
-      - src/rsn/grasp/calibration.py
-      - src/rsn/grasp/camera.py
-      - src/rsn/grasp/depth_model.py
-      - src/rsn/grasp/control.py
-      - src/rsn/grasp/forces.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/pose.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
-      - src/rsn/grasp/traces.py
       - src/rsn/seeding.py
+      - ${paths.params_check}
       - ${paths.grasp_sigma}
       - ${paths.grasp_depth_model}
     params:
@@ -681,27 +686,28 @@ stages:
   grasp_pose_figure:
     cmd: python stages/grasp_pose_figure.py --params params.yaml
     deps:
-      - ${paths.params_check}
       - stages/grasp_pose_figure.py
       - src/rsn/figures.py
-      - src/rsn/grasp/pose_figure.py
-      - src/rsn/grasp/sigma.py
-      - src/rsn/grasp/pose.py
-      - src/rsn/grasp/figures.py
+      - src/rsn/grasp/analysis/sigma_ref.py
+      - src/rsn/grasp/analysis/traces.py
+      - src/rsn/grasp/figures/grasping.py
+      - src/rsn/grasp/grasp_calibrate_sigma.py
+      - src/rsn/grasp/grasp_pose_figure.py
+      - src/rsn/grasp/perception/camera.py
+      - src/rsn/grasp/perception/depth_model.py
+      - src/rsn/grasp/perception/pose.py
+      - src/rsn/grasp/sim/end_effector.py
+      - src/rsn/grasp/sim/geometry.py
+      - src/rsn/grasp/sim/instruments.py
+      - src/rsn/grasp/sim/magnet.py
+      - src/rsn/grasp/sim/mount.py
+      - src/rsn/grasp/sim/piles.py
+      - src/rsn/grasp/sim/vec3.py
+      - src/rsn/grasp/sim/world.py
       - src/rsn/imagestore.py
-      - src/rsn/grasp/instruments.py
-      - src/rsn/grasp/traces.py
-      - src/rsn/grasp/statistics.py
-      - src/rsn/grasp/calibrate_sigma.py
-      - src/rsn/grasp/camera.py
-      - src/rsn/grasp/depth_model.py
-      - src/rsn/grasp/geometry.py
-      - src/rsn/grasp/magnet.py
-      - src/rsn/grasp/rig.py
-      - src/rsn/grasp/mount.py
-      - src/rsn/grasp/vec3.py
-      - src/rsn/grasp/scene.py
       - src/rsn/seeding.py
+      - src/rsn/stats.py
+      - ${paths.params_check}
       - ${paths.segmentation_set}
       - ${paths.grasp_sigma}
       - ${paths.grasp_pile_labels}
@@ -776,7 +782,7 @@ stages:
 # claims' `headline` names, conf/report/claims.yaml, and the verdict counts), so both fit a
 # terminal. The detail (intervals, per-fold numbers, the search trial) stays in the stages' JSON
 # outputs: `dvc metrics show reports/recognition/metrics.json` shows any of them, and
-# `python -m rsn.sweep --dvc-exps --metric FILE:KEY` compares experiments on any of them.
+# `python -m rsn.pipeline.sweep --dvc-exps --metric FILE:KEY` compares experiments on any of them.
 metrics:
   - ${paths.headline}
 

@@ -16,13 +16,13 @@ import pybullet as pb
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-from rsn.config import CONF_DIR
-from rsn.grasp.calibration import calibrate, sensor_gains
-from rsn.grasp.camera import camera_view
-from rsn.grasp.control import Gains
-from rsn.grasp.depth_model import KinectParams
-from rsn.grasp.protocol import SceneSpec, _layout, run_scene
-from rsn.grasp.rig import RigParams, new_world
+from rsn.grasp.control.motions import Gains
+from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.perception.camera import camera_view
+from rsn.grasp.perception.depth_model import KinectParams
+from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.studies.paired_scene import SceneSpec, _layout, run_scene
+from rsn.pipeline.config import CONF_DIR
 
 # The kinect camera of the committed fit, rounded (the cost does not depend on the values).
 KINECT = KinectParams(1.0, -3.35, 1.5, 1.8, 2.6, 0.48, 0.016, 0.0, 3, 95)

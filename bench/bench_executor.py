@@ -27,10 +27,10 @@ from joblib import Parallel, delayed
 from joblib.externals.loky import get_reusable_executor
 from omegaconf import OmegaConf
 
-from rsn.config import CONF_DIR
-from rsn.executor import executor
-from rsn.grasp import simulate
-from rsn.stagespec import StageSpec, place_paths, stage_view
+from rsn.grasp import grasp_simulate as simulate
+from rsn.pipeline.config import CONF_DIR
+from rsn.pipeline.executor import executor
+from rsn.pipeline.stagespec import StageSpec, place_paths, stage_view
 
 REPO = CONF_DIR.parent
 WHERE = {

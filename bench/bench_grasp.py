@@ -20,15 +20,15 @@ from pathlib import Path
 import pybullet as pb
 from omegaconf import OmegaConf
 
-from rsn.grasp.calibration import calibrate, sensor_gains
-from rsn.grasp.control import Gains
-from rsn.grasp.instruments import TYPES
-from rsn.grasp.protocol import SceneSpec, run_scene
-from rsn.grasp.rig import RigParams, new_world
-from rsn.grasp.scene import build_world, make_layout
-from rsn.grasp.sensing_bench import bench_cases
-from rsn.grasp.sigma import read_sigma_ref
-from rsn.grasp.simulate import scene_specs
+from rsn.grasp.analysis.sigma_ref import read_sigma_ref
+from rsn.grasp.control.motions import Gains
+from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.grasp_sensing_bench import bench_cases
+from rsn.grasp.grasp_simulate import scene_specs
+from rsn.grasp.sim.instruments import TYPES
+from rsn.grasp.sim.piles import build_world, make_layout
+from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.seeding import rng
 
 ROOT = Path(__file__).resolve().parents[1]

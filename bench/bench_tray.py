@@ -38,7 +38,7 @@ def _grasp_config(overrides: list[str]):
     from hydra import compose, initialize_config_dir
     from omegaconf import OmegaConf
 
-    from rsn.config import CONF_DIR
+    from rsn.pipeline.config import CONF_DIR
 
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(config_name="config", overrides=overrides)
@@ -46,9 +46,9 @@ def _grasp_config(overrides: list[str]):
 
 
 def _calibrated(grasp: dict, seed: int):
-    from rsn.grasp.calibration import calibrate, sensor_gains
-    from rsn.grasp.control import Gains
-    from rsn.grasp.rig import RigParams
+    from rsn.grasp.control.motions import Gains
+    from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+    from rsn.grasp.sim.world import RigParams
 
     params = RigParams.from_config(grasp["rig"])
     gains = sensor_gains(seed, params.sensor_gain_spread)
@@ -77,7 +77,7 @@ def child(kind: str, attempts: int) -> None:
     and the digest of every result."""
     import pybullet as pb
 
-    from rsn.grasp.rig import EndEffector
+    from rsn.grasp.sim.end_effector import EndEffector
 
     rig, physics = [0.0], [0.0]
     rig_depth, physics_depth = [0], [0]
@@ -92,8 +92,8 @@ def child(kind: str, attempts: int) -> None:
 
 
 def _scenes() -> list:
-    from rsn.grasp.protocol import run_scene
-    from rsn.grasp.simulate import scene_specs
+    from rsn.grasp.grasp_simulate import scene_specs
+    from rsn.grasp.studies.paired_scene import run_scene
 
     grasp, seed = _grasp_config(["profile=smoke"])
     gains, calibration = _calibrated(grasp, seed)
@@ -109,8 +109,8 @@ def _scenes() -> list:
 def _tray_setup(attempts: int):
     import pybullet as pb
 
-    from rsn.grasp.rig import RigParams, new_world
-    from rsn.grasp.tray_scene import settled_tray
+    from rsn.grasp.sim.full_tray import settled_tray
+    from rsn.grasp.sim.world import RigParams, new_world
 
     grasp, seed = _grasp_config([f"grasp.tray.attempts_per_instrument={attempts / 31}"])
     params = RigParams.from_config(grasp["rig"])
@@ -123,7 +123,7 @@ def _tray_setup(attempts: int):
 
 
 def _tray(attempts: int) -> list:
-    from rsn.grasp.tray_clear import clear_tray
+    from rsn.grasp.studies.tray_clearing import clear_tray
 
     grasp, seed, _, tray = _tray_setup(attempts)
     gains, calibration = _calibrated(grasp, seed)
@@ -147,8 +147,8 @@ def _bare_step(attempts: int) -> float:
     # CPU seconds of one physics step of the settled tray, every instrument dynamic.
     import pybullet as pb
 
-    from rsn.grasp.rig import new_world
-    from rsn.grasp.scene import build_world
+    from rsn.grasp.sim.piles import build_world
+    from rsn.grasp.sim.world import new_world
 
     _, _, params, tray = _tray_setup(attempts)
     client = new_world(params)

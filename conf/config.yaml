@@ -18,7 +18,7 @@ seed: 20170101
 # Worker processes of the parallel stages. Not a hashed param (no stage lists it in dvc.yaml):
 # changing it changes how fast a stage runs, never what it writes.
 jobs: 2
-# Where the parallel loops run (rsn.executor): loky = `jobs` local worker processes; dask = a Dask
+# Where the parallel loops run (rsn.pipeline.executor): loky = `jobs` local worker processes; dask = a Dask
 # cluster, `jobs` tasks in flight: address local starts a LocalCluster of `jobs` single-threaded
 # worker processes for the stage, tcp://HOST:8786 joins a running scheduler. Not a hashed param
 # either: where a unit of work runs never changes what the loop returns.

@@ -1,7 +1,7 @@
 """DVC stage ``augment_recognition``: the recognition sets (rsn.augment.augment_recognition)."""
 
 from rsn.augment.augment_recognition import run
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 
 if __name__ == "__main__":
     stage_main("augment_recognition", run)

@@ -1,6 +1,6 @@
 """DVC stage ``claims``: a verdict on every claim of the paper (reports/claims.json)."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.report.claims import run
 
 if __name__ == "__main__":

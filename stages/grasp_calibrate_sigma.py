@@ -1,7 +1,7 @@
-"""DVC stage ``grasp_calibrate_sigma``: see :mod:`rsn.grasp.calibrate_sigma`."""
+"""DVC stage ``grasp_calibrate_sigma``: see :mod:`rsn.grasp.grasp_calibrate_sigma`."""
 
-from rsn.cli import stage_main
-from rsn.grasp.calibrate_sigma import run
+from rsn.grasp.grasp_calibrate_sigma import run
+from rsn.pipeline.cli import stage_main
 
 if __name__ == "__main__":
     stage_main("grasp_calibrate_sigma", run)

@@ -1,7 +1,7 @@
-"""DVC stage ``grasp_pose_figure``: see :mod:`rsn.grasp.pose_figure`."""
+"""DVC stage ``grasp_pose_figure``: see :mod:`rsn.grasp.grasp_pose_figure`."""
 
-from rsn.cli import stage_main
-from rsn.grasp.pose_figure import run
+from rsn.grasp.grasp_pose_figure import run
+from rsn.pipeline.cli import stage_main
 
 if __name__ == "__main__":
     stage_main("grasp_pose_figure", run)

@@ -1,7 +1,7 @@
-"""DVC stage ``grasp_simulate``: see :mod:`rsn.grasp.simulate`."""
+"""DVC stage ``grasp_simulate``: see :mod:`rsn.grasp.grasp_simulate`."""
 
-from rsn.cli import stage_main
-from rsn.grasp.simulate import run
+from rsn.grasp.grasp_simulate import run
+from rsn.pipeline.cli import stage_main
 
 if __name__ == "__main__":
     stage_main("grasp_simulate", run)

@@ -1,7 +1,7 @@
 """DVC stage ``grasp_tray``: see :mod:`rsn.grasp.grasp_tray`."""
 
-from rsn.cli import stage_main
 from rsn.grasp.grasp_tray import run
+from rsn.pipeline.cli import stage_main
 
 if __name__ == "__main__":
     stage_main("grasp_tray", run)

@@ -1,6 +1,6 @@
 """DVC stage ``recognize_robustness``: the chosen model and the chain under perturbations."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.recognition.recognize_robustness import run
 
 if __name__ == "__main__":

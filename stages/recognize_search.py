@@ -1,6 +1,6 @@
 """DVC stage ``recognize_search``: one hyperparameter trial, scored on the separate search split."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.recognition.recognize_search import run
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """DVC stage ``report``: the paper's numbers beside ours (reports/REPORT.md, reports/index.html)."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.report.report import run
 
 if __name__ == "__main__":

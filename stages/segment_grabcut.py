@@ -1,6 +1,6 @@
 """DVC stage ``segment_grabcut``: the grabCut baseline on the baseline frames."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.segmentation.segment_grabcut import run
 
 if __name__ == "__main__":

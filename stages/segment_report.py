@@ -1,6 +1,6 @@
 """DVC stage ``segment_report``: PR curves, metrics and Figures 4, 5, 11 of the segmentation."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.segmentation.segment_report import run
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """DVC stage ``segment_snake``: the morphological geodesic active contour baseline."""
 
-from rsn.cli import stage_main
+from rsn.pipeline.cli import stage_main
 from rsn.segmentation.segment_snake import run
 
 if __name__ == "__main__":

@@ -10,9 +10,9 @@ import pytest
 from hydra import compose, initialize_config_dir
 from omegaconf import DictConfig, OmegaConf
 
-from rsn.config import CONF_DIR
 from rsn.dataset.archive import MIRROR_ENV, safe_extract
-from rsn.stagespec import StageSpec, place_paths, stage_view
+from rsn.pipeline.config import CONF_DIR
+from rsn.pipeline.stagespec import StageSpec, place_paths, stage_view
 
 REPO = Path(__file__).resolve().parents[1]
 MIRROR = Path(

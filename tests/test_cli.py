@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from rsn.cli import params_config
 from rsn.dataset.archive import safe_extract
 from rsn.dataset.manifest import write_manifest
+from rsn.pipeline.cli import params_config
 
 REPO = Path(__file__).resolve().parents[1]
 

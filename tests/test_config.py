@@ -9,9 +9,9 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import ConfigAttributeError
 
-from rsn.cli import execute
-from rsn.config import CONF_DIR, PARAMS, compose_params
-from rsn.stagespec import StageSpec
+from rsn.pipeline.cli import execute
+from rsn.pipeline.config import CONF_DIR, PARAMS, compose_params
+from rsn.pipeline.stagespec import StageSpec
 
 PROFILES = sorted(path.stem for path in (CONF_DIR / "profile").glob("*.yaml"))
 
@@ -62,7 +62,8 @@ def test_dvc_yaml_paths_come_from_params() -> None:
 
 
 def test_a_stage_that_reads_an_unlisted_key_fails(tmp_path: Path, compose_config) -> None:
-    """The view each stage runs on (rsn.stagespec.stage_view), through the wrapper itself."""
+    """The view each stage runs on (rsn.pipeline.stagespec.stage_view), through the wrapper
+    itself."""
     dvc_yaml = tmp_path / "dvc.yaml"
     dvc_yaml.write_text(
         yaml.safe_dump(
@@ -103,18 +104,18 @@ def test_no_stage_hashes_the_worker_count_or_the_executor() -> None:
 # Wrappers that run a stage but cannot change what it writes: not DVC deps, so that editing
 # them does not invalidate every cached output.
 _WRAPPERS = {
-    "rsn/cli.py",
-    "rsn/config.py",
-    "rsn/tracking.py",
+    "rsn/pipeline/cli.py",
+    "rsn/pipeline/config.py",
+    "rsn/pipeline/tracking.py",
     "rsn/io.py",
     "rsn/__init__.py",
-    "rsn/stagespec.py",
-    "rsn/guardian.py",
+    "rsn/pipeline/stagespec.py",
+    "rsn/pipeline/guardian.py",
     # Where the parallel loops run; tests/test_executor.py holds their outputs byte-identical.
-    "rsn/executor.py",
+    "rsn/pipeline/executor.py",
     # Checks the configuration before a stage runs, and cannot change what it writes; it is a
     # dep of check_params, the stage that reruns when the schema changes.
-    "rsn/schema.py",
+    "rsn/pipeline/schema.py",
 }
 
 

@@ -14,8 +14,10 @@ import pytest
 from digests import output_digests
 
 from rsn.augment import augment_segmentation
-from rsn.executor import executor
-from rsn.grasp import calibrate_sigma, sensing_bench, simulate
+from rsn.grasp import grasp_calibrate_sigma as calibrate_sigma
+from rsn.grasp import grasp_sensing_bench as sensing_bench
+from rsn.grasp import grasp_simulate as simulate
+from rsn.pipeline.executor import executor
 from rsn.segmentation import segment_proposed
 
 REPO = Path(__file__).resolve().parents[1]

@@ -14,7 +14,7 @@ import pytest
 _STAGE = """
 import sys, time
 from joblib import Parallel, delayed
-from rsn.guardian import watch_descendants
+from rsn.pipeline.guardian import watch_descendants
 
 if sys.argv[1] == "guarded":
     watch_descendants()
@@ -36,7 +36,7 @@ def test_a_killed_stages_workers_are_ended(guarded: bool) -> None:
         parent = psutil.Process(stage.pid)
         deadline = time.monotonic() + 120
         while len(workers := _children(parent, "popen_loky_posix")) < 2 or (
-            guarded and not _children(parent, "rsn.guardian")
+            guarded and not _children(parent, "rsn.pipeline.guardian")
         ):
             assert time.monotonic() < deadline, "the stage started no workers or no guardian"
             time.sleep(0.2)

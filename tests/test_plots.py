@@ -8,7 +8,7 @@ from pathlib import Path
 
 import vl_convert
 
-from rsn.plots import TEMPLATE_NAME, VEGA_LITE, write_template
+from rsn.pipeline.plots import TEMPLATE_NAME, VEGA_LITE, write_template
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -1,5 +1,5 @@
-"""The configuration's schema (rsn.schema): every bad parameter of issue 24 is one line naming the
-key, its value and what is allowed, and a random mutation of params.yaml never passes."""
+"""The configuration's schema (rsn.pipeline.schema): every bad parameter of issue 24 is one line
+naming the key, its value and what is allowed, and a random mutation of params.yaml never passes."""
 
 from __future__ import annotations
 
@@ -14,9 +14,9 @@ import pytest
 import yaml
 from omegaconf import OmegaConf
 
-from rsn import schema
-from rsn.check_params import check_queued_profile
-from rsn.config import CONF_DIR, PARAMS
+from rsn.pipeline import schema
+from rsn.pipeline.check_params import check_queued_profile
+from rsn.pipeline.config import CONF_DIR, PARAMS
 
 REPO = CONF_DIR.parent
 PROFILES = sorted(path.stem for path in (CONF_DIR / "profile").glob("*.yaml"))

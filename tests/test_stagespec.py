@@ -9,8 +9,8 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import ConfigAttributeError, ConfigKeyError, ReadonlyConfigError
 
-from rsn.config import PARAMS
-from rsn.stagespec import (
+from rsn.pipeline.config import PARAMS
+from rsn.pipeline.stagespec import (
     DVC_YAML,
     StageSpec,
     place_paths,

@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from rsn.sweep import main, summarise
-from rsn.sweep_trials import read_dvc_exps, read_mlflow, read_multirun
-from rsn.tracking import stage_run
+from rsn.pipeline.sweep import main, summarise
+from rsn.pipeline.sweep_trials import read_dvc_exps, read_mlflow, read_multirun
+from rsn.pipeline.tracking import stage_run
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

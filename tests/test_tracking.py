@@ -11,7 +11,14 @@ from pathlib import Path
 import psutil
 import pytest
 
-from rsn.tracking import flatten, git_commit, numeric_leaves, stage_run, store_root, store_uri
+from rsn.pipeline.tracking import (
+    flatten,
+    git_commit,
+    numeric_leaves,
+    stage_run,
+    store_root,
+    store_uri,
+)
 
 
 def test_flatten_and_numeric_leaves() -> None:
@@ -89,7 +96,7 @@ def test_a_relative_store_is_anchored_at_the_main_checkout(
 
 _JOB = """
 import sys
-from rsn.tracking import stage_run
+from rsn.pipeline.tracking import stage_run
 tracking = {"enabled": True, "uri": sys.argv[1], "experiment": "sweep"}
 with stage_run("job", {"trial": int(sys.argv[2])}, tracking) as run:
     run.log_metrics({"score": int(sys.argv[2])})

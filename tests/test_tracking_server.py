@@ -16,9 +16,9 @@ from pathlib import Path
 import pytest
 import yaml
 
-from rsn.cli import execute
-from rsn.stagespec import StageSpec
-from rsn.tracking import TrackingUnreachable, push, stage_run
+from rsn.pipeline.cli import execute
+from rsn.pipeline.stagespec import StageSpec
+from rsn.pipeline.tracking import TrackingUnreachable, push, stage_run
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -175,7 +175,9 @@ def test_a_server_stopped_before_the_run_fails_fast_or_records_locally(
     ):
         run.log_metrics({"score": 0.7})
     assert run.uri == local and run.push_to == server.uri
-    assert f"python -m rsn.tracking push --from '{local}' --to '{server.uri}'" in caplog.text
+    assert (
+        f"python -m rsn.pipeline.tracking push --from '{local}' --to '{server.uri}'" in caplog.text
+    )
     server.start()
     assert len(push(local, server.uri)) == 1
     assert push(local, server.uri) == []  # a second push copies nothing twice
@@ -202,7 +204,7 @@ def test_a_server_killed_during_the_run_costs_neither_the_stage_nor_the_run(
         start = time.perf_counter()
     assert time.perf_counter() - start < 60
     assert run.uri == local and run.push_to == server.uri
-    assert "python -m rsn.tracking push" in caplog.text
+    assert "python -m rsn.pipeline.tracking push" in caplog.text
     server.start()
     (copied,) = push(local, server.uri)
     import mlflow

@@ -29,7 +29,7 @@ import pytest
 import yaml
 
 from rsn.dataset.archive import MIRROR_ENV
-from rsn.stagespec import StageSpec
+from rsn.pipeline.stagespec import StageSpec
 
 pytestmark = pytest.mark.slow
 REPO = Path(__file__).resolve().parents[1]
@@ -87,7 +87,7 @@ def smoke_workspace(
     git = ["git", "-c", "user.name=test", "-c", "user.email=test@localhost"]
     _sh(["git", "init", "-q"], work, env)
     (work / "dvc.lock").unlink(missing_ok=True)
-    _sh([sys.executable, "-m", "rsn.config", "profile=smoke"], work, env)
+    _sh([sys.executable, "-m", "rsn.pipeline.config", "profile=smoke"], work, env)
     _sh(["git", "add", "-A"], work, env)
     _sh([*git, "commit", "-qm", "smoke"], work, env)
     _sh(["dvc", "repro", "--quiet"], work, env, timeout=3600)

@@ -3,24 +3,24 @@
 
 # "The grasping process was repeated 10 times for each type of instrument" (per protocol).
 trials_per_instrument: 10
-# arg: the adaptive controller (beyond the paper, its future work; rsn.grasp.adaptive).
+# arg: the adaptive controller (beyond the paper, its future work; rsn.grasp.control.adaptive).
 protocols: [olg, rg, arg]
 # The powered study (paired, >= 50 scenes per type, batches for the spread between them) and
 # the sensitivity study (added orientation error, fewer scenes per level to fit the time
 # budget). The paper row is the powered study's first trials_per_instrument scenes and the
-# sensitivity study's 0 level its first scenes (rsn.grasp.simulate).
+# sensitivity study's 0 level its first scenes (rsn.grasp.grasp_simulate).
 studies:
   powered:
     scenes_per_type: 50
     batch_size: 10
   # The dose-response study: OLG and RG at >= 6 levels of added orientation error with >= 40
-  # scenes per level (rsn.grasp.comparison.dose_response fits a logistic curve to each).
+  # scenes per level (rsn.grasp.analysis.comparison.dose_response fits a logistic curve to each).
   sensitivity:
     scenes_per_type: 8
     added_angles_deg: [0, 3, 6, 9, 12, 15]
     protocols: [olg, rg]
 # Where grasp_analyse reads traces: "sim" = the rig's (paths.grasp_traces), "logs" = a folder
-# of real force logs in the same format (rsn.grasp.traces), given in `logs`. The folder is a
+# of real force logs in the same format (rsn.grasp.analysis.traces), given in `logs`. The folder is a
 # DVC dependency of grasp_analyse (dvc.yaml `${grasp.logs}`; a path outside the repository works
 # too), so new or changed logs rerun it; the default holds only its README.
 source: sim
@@ -40,7 +40,7 @@ validation:
 
 rig:
   # Fixed physics step (s) and constraint-solver iterations (Bullet's default is 50); the
-  # sensor mount's springs are integrated implicitly (rsn.grasp.rig), so 1/240 s is stable;
+  # sensor mount's springs are integrated implicitly (rsn.grasp.sim.end_effector), so 1/240 s is stable;
   # at 1/160 s a 1.5 mm scalpel sinks into the tray in half the settled scenes.
   time_step: 0.004166666666666667
   solver_iterations: 10
@@ -65,7 +65,7 @@ rig:
   # Dry steel on steel: the magnet face's friction on what it touches.
   face_friction: 0.5
   # The arm's force limit (N): beyond this summed axial load the wrist gives way along its
-  # axis at the guard rate (rsn.grasp.rig; the paper names no arm: an assumption). .inf: none.
+  # axis at the guard rate (rsn.grasp.sim.end_effector; the paper names no arm: an assumption). .inf: none.
   wrist_max_force: 6.0
   # How fast the arm gives way beyond it (m/s): twice the approach speed, so it keeps pace.
   wrist_give_speed: 0.05
@@ -77,7 +77,7 @@ rig:
     # that carries the full flux; the shear a held part resists as a share of its pull (a
     # fifth, as datasheets quote for a sliding load); the pull on steel touching a held part
     # at full flux (N, in all, whatever its number of contact points); the rays' reach (m).
-    # rsn.grasp.magnet.
+    # rsn.grasp.sim.magnet.
     holding_force: 25.0
     gap_scale: 0.0006
     material: 0.7
@@ -86,7 +86,7 @@ rig:
     propagation_force: 0.5
     reach: 0.015
 
-# The adaptive protocol arg (rsn.grasp.adaptive): at the top of RG's lift, turn the face down
+# The adaptive protocol arg (rsn.grasp.control.adaptive): at the top of RG's lift, turn the face down
 # over level_s, sense the held load over sense_s (the mean of the last window_reads guard
 # reads); if it exceeds one instrument of the target's type by margin_g (half the lightest,
 # the scalpel), set the current share to start_current (an extra that lets go above it pulls
@@ -98,7 +98,7 @@ rig:
 # all shed), switch off and go back for the target with RG's approach from the same plan, at
 # most `regrasps` times.
 # masses_g: the per-type catalogue masses the robot knows from the recognised type
-# (rsn.grasp.instruments).
+# (rsn.grasp.sim.instruments).
 adaptive:
   level_s: 0.3
   sense_s: 0.15
@@ -122,7 +122,7 @@ calibration:
   # at the arm's force limit: one sensor reads about 6 N, 4.5 N above its preload).
   tilt_deg: 20
   press_mm: 3
-  # The theta-to-tilt gain is fitted at these tilts on the calibration plate (rsn.grasp.calibration).
+  # The theta-to-tilt gain is fitted at these tilts on the calibration plate (rsn.grasp.control.sensor_calibration).
   gain_tilts_deg: [1.0, 2.0, 3.0]
 
 camera:
@@ -130,7 +130,7 @@ camera:
   # pixel), 8-bit like the dataset's depth_N.jpg: level = offset + height_mm * levels_per_mm.
   # model: kinect = the image formation fitted on the dataset's depth images by stage
   # grasp_depth_model (blur, correlated noise, washed-out steel, holes, JPEG;
-  # rsn.grasp.depth_model), ideal = the exact height plus white noise N(0, depth_noise).
+  # rsn.grasp.perception.depth_model), ideal = the exact height plus white noise N(0, depth_noise).
   model: kinect
   roi: [0.26, 0.17]
   resolution: 0.001
@@ -139,7 +139,7 @@ camera:
   depth_noise: 1.0
 
 # Stage grasp_depth_model (rsn.grasp.grasp_depth_model): the dataset's depth images measured
-# (rsn.grasp.depth_statistics) and the kinect camera fitted to half of them.
+# (rsn.grasp.perception.depth_statistics) and the kinect camera fitted to half of them.
 depth_model:
   # Synthetic rig scenes per kind (isolated instrument, pile) and half (fit, test).
   scenes_per_kind: 8
@@ -156,7 +156,7 @@ depth_model:
     margin_px: 6
     tray_band: 6
     smooth_px: 41
-  # rsn.grasp.depth_statistics.Settings: plane-fit patch (px); profiles across pile edges
+  # rsn.grasp.perception.depth_statistics.Settings: plane-fit patch (px); profiles across pile edges
   # (half-length, spacing, minimum step in patch-noise std and in grey levels); the tray ring
   # of a pile's standout (px); the boundary band of the holes' pattern (px).
   measure:
@@ -193,7 +193,7 @@ pose:
     angle_bin_deg: 10
   # The front instrument: the scan line's first run of heights within step_mm; the aim is its
   # middle, at most max_inset_mm from the contour. A flat pile's normal: a plane through the
-  # depth pixels within patch_mm of the aim (rsn.grasp.camera).
+  # depth pixels within patch_mm of the aim (rsn.grasp.perception.camera).
   step_mm: 1.5
   max_inset_mm: 12
   patch_mm: 6
@@ -216,7 +216,7 @@ control:
   accel_mm_s2: 200
   slow_mm: 6
   slow_mm_s: 6
-  # OLG's approach (rsn.grasp.protocol): guarded = RG's guarded approach and press without
+  # OLG's approach (rsn.grasp.studies.paired_scene): guarded = RG's guarded approach and press without
   # the orientation servo (the paper: RG "additionally used force sensors to correct the
   # orientation"); drive = travel press_mm past the estimated surface at approach_mm_s, the
   # press bounded only by the arm's force limit (rig.wrist_max_force).
@@ -247,7 +247,7 @@ control:
   release_height_mm: 25
 
 bench:
-  # The sensing bench (rsn.grasp.sensing_bench): plate tilts in `azimuths` azimuths; each
+  # The sensing bench (rsn.grasp.grasp_sensing_bench): plate tilts in `azimuths` azimuths; each
   # instrument flat, the wrist tilted; the goal's tilt range.
   plate_tilts_deg: [0, 2.5, 5, 7.5, 10, 15, 20, 25, 30]
   azimuths: 8
@@ -255,9 +255,9 @@ bench:
   instrument_azimuths: [0, 90]
   goal_max_tilt_deg: 20
 
-# Clearing a whole tray (rsn.grasp.tray_clear): the Figure 12 tray of 31 instruments,
+# Clearing a whole tray (rsn.grasp.studies.tray_clearing): the Figure 12 tray of 31 instruments,
 # `trays` seeded trays, each cleared under every protocol from the same settled start (paired).
-# The next pile: fewest failures in a row, then the highest (rsn.grasp.tray_scene).
+# The next pile: fewest failures in a row, then the highest (rsn.grasp.sim.full_tray).
 tray:
   trays: 20
   protocols: [olg, rg, arg]
@@ -290,7 +290,7 @@ analysis:
   # Coverage of every interval: Wilson on each rate, Newcombe's on each paired difference.
   confidence: 0.95
   # The dose-response curves' intervals: percentile bootstrap over each level's scenes
-  # (rsn.grasp.comparison.dose_response), this many resamples.
+  # (rsn.grasp.analysis.comparison.dose_response), this many resamples.
   dose_resamples: 1000
   # The type whose share of all false alarms is reported ("62% of all the false alarms ...
   # occurred when picking the scalpel, since it is one of the lightest instruments").

@@ -7,5 +7,5 @@ experiment: rsn
 # What a stage does when the tracking server (an http(s) MLFLOW_TRACKING_URI) does not answer
 # within 5 s at its start: "fail" stops it before its work, with one line; "local" records the
 # run in the embedded store of `uri` above and prints the command that copies it to
-# the server later (python -m rsn.tracking push ...).
+# the server later (python -m rsn.pipeline.tracking push ...).
 unreachable: fail

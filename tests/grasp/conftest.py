@@ -12,10 +12,10 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 from rsn.augment.labelme import rasterise, read_annotation
-from rsn.config import CONF_DIR
-from rsn.grasp.calibration import calibrate, sensor_gains
-from rsn.grasp.control import Gains
-from rsn.grasp.rig import RigParams
+from rsn.grasp.control.motions import Gains
+from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.sim.world import RigParams
+from rsn.pipeline.config import CONF_DIR
 
 
 @pytest.fixture
@@ -50,7 +50,7 @@ KINECT = {
 @pytest.fixture(scope="session")
 def rig_grasp() -> dict:
     """The composed ``grasp`` config (full profile) as a plain dict, its camera with
-    :data:`KINECT` (what :func:`rsn.grasp.depth_model.camera_settings` gives a stage)."""
+    :data:`KINECT` (what :func:`rsn.grasp.perception.depth_model.camera_settings` gives a stage)."""
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
         cfg = compose(config_name="config")
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)

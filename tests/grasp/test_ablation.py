@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from rsn.grasp.ablation import ablation, main, markdown
+from rsn.grasp.analysis.ablation import ablation, main, markdown
 
 SCENES = 40
 

@@ -10,9 +10,9 @@ from omegaconf import OmegaConf
 from trace_factory import sensing_bench, study_trace
 
 from rsn.grasp import grasp_analyse
-from rsn.grasp.statistics import wilson_interval
 from rsn.report.claims import judge
 from rsn.report.metrics import lookup, read_metrics
+from rsn.stats import wilson_interval
 
 SAMPLE = Path(__file__).parent / "data" / "sample_trace.csv"
 TYPES = ("retractor", "scalpel", "babcock", "scissors", "hemostat")

@@ -9,10 +9,15 @@ import pytest
 from scipy import stats
 from trace_factory import study_trace
 
-from rsn.grasp.comparison import dose_response, paired_comparison, per_type_p, sensitivity_curve
-from rsn.grasp.outcomes import trial_outcomes
-from rsn.grasp.statistics import paired_difference_interval, wilson_interval
-from rsn.grasp.summary import per_instrument_table, protocol_summary
+from rsn.grasp.analysis.comparison import (
+    dose_response,
+    paired_comparison,
+    per_type_p,
+    sensitivity_curve,
+)
+from rsn.grasp.analysis.outcomes import trial_outcomes
+from rsn.grasp.analysis.protocol_summary import per_instrument_table, protocol_summary
+from rsn.stats import paired_difference_interval, wilson_interval
 
 TYPES = ("retractor", "scalpel", "babcock", "scissors", "hemostat")
 

@@ -7,8 +7,8 @@ import pandas as pd
 import pytest
 from trace_factory import study_trace, trace
 
-from rsn.grasp.outcomes import trial_outcomes, with_true_pose
-from rsn.grasp.traces import read_trace, write_trace
+from rsn.grasp.analysis.outcomes import trial_outcomes, with_true_pose
+from rsn.grasp.analysis.traces import read_trace, write_trace
 
 
 def _read_back(tmp_path: Path, frames: dict[str, pd.DataFrame]) -> pd.DataFrame:

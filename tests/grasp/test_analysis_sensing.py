@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from trace_factory import sensing_bench
 
-from rsn.grasp.sensing_errors import read_sensing_bench, sensing_errors
+from rsn.grasp.analysis.sensing_errors import read_sensing_bench, sensing_errors
 
 
 def test_a_constant_offset_is_the_error_and_the_correlation_is_one():

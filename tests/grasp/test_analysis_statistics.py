@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from rsn.grasp.statistics import (
+from rsn.stats import (
     mcnemar_p,
     paired_difference_interval,
     per_type_t_test,

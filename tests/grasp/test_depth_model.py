@@ -9,9 +9,14 @@ import cv2
 import numpy as np
 import pytest
 
-from rsn.grasp import depth_statistics as ds
-from rsn.grasp.depth_model import KinectParams, camera_settings, depth_image, kinect_image
 from rsn.grasp.grasp_depth_model import Field, fit, synthetic_statistics
+from rsn.grasp.perception import depth_statistics as ds
+from rsn.grasp.perception.depth_model import (
+    KinectParams,
+    camera_settings,
+    depth_image,
+    kinect_image,
+)
 
 SETTINGS = ds.Settings(
     patch=8,

@@ -6,9 +6,10 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from rsn.grasp.calibration import VERTICAL
-from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, build_world
+from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.piles import Layout, build_world
+from rsn.grasp.sim.world import RigParams, new_world
 
 
 @pytest.fixture

@@ -8,21 +8,22 @@ import pybullet as pb
 import pytest
 from trace_factory import study_trace
 
-from rsn.grasp.adaptive import AdaptiveParams, held_load
-from rsn.grasp.adaptive_bench import CASES, BenchCase, adaptive_bench, bench_trial
-from rsn.grasp.calibration import VERTICAL
-from rsn.grasp.comparison import paired_comparison
-from rsn.grasp.control import Logger, hold, travel
-from rsn.grasp.control_scene import bench_world, top_down_approach
-from rsn.grasp.forces import Calibration
-from rsn.grasp.instruments import SHAPES
-from rsn.grasp.magnet import GRAVITY
-from rsn.grasp.outcomes import trial_outcomes
-from rsn.grasp.protocol import SceneSpec, pick, run_scene
-from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, Placement, build_world, on_pad
-from rsn.grasp.statistics import mean_interval
+from rsn.grasp.analysis.comparison import paired_comparison
+from rsn.grasp.analysis.outcomes import trial_outcomes
+from rsn.grasp.control.adaptive import AdaptiveParams, held_load
+from rsn.grasp.control.forces import Calibration
+from rsn.grasp.control.motions import Logger, hold, travel
+from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.instruments import SHAPES
+from rsn.grasp.sim.magnet import GRAVITY
+from rsn.grasp.sim.piles import Layout, Placement, build_world, on_pad
+from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.studies.adaptive_known_loads import CASES, BenchCase, adaptive_bench, bench_trial
+from rsn.grasp.studies.paired_scene import SceneSpec, pick, run_scene
+from rsn.grasp.studies.positive_control import bench_world, top_down_approach
 from rsn.seeding import rng
+from rsn.stats import mean_interval
 
 
 def test_held_load_weighs_a_known_load_and_cancels_its_moment(rig_grasp):

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from rsn.grasp.forces import Calibration, contact_angle, contact_normal, normalise
+from rsn.grasp.control.forces import Calibration, contact_angle, contact_normal, normalise
 
 
 def test_normalise_is_eq6_with_clipping():

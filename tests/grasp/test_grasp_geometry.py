@@ -5,9 +5,10 @@ import pybullet as pb
 import pytest
 from scipy.spatial.transform import Rotation
 
-from rsn.grasp.calibration import VERTICAL, plate_world
-from rsn.grasp.control import Logger, hold, travel
-from rsn.grasp.geometry import (
+from rsn.grasp.control.motions import Logger, hold, travel
+from rsn.grasp.control.sensor_calibration import VERTICAL, plate_world
+from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import (
     angle_between,
     axis_angle,
     frame_from_axis,
@@ -17,7 +18,7 @@ from rsn.grasp.geometry import (
     rotation_vector,
     slerp,
 )
-from rsn.grasp.rig import EndEffector, RigParams
+from rsn.grasp.sim.world import RigParams
 
 FRAMES = Rotation.random(12, random_state=3).as_matrix()
 

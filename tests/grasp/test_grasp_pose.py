@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from rsn.grasp.pose import estimate_pose
+from rsn.grasp.perception.pose import estimate_pose
 
 
 def _bars(angle_deg: float, shape=(200, 240)) -> np.ndarray:

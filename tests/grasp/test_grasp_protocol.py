@@ -2,8 +2,8 @@
 
 import pytest
 
-from rsn.grasp.control_scene import control_trial
-from rsn.grasp.protocol import FAILURES, SceneSpec, run_scene
+from rsn.grasp.studies.paired_scene import FAILURES, SceneSpec, run_scene
+from rsn.grasp.studies.positive_control import control_trial
 
 
 def test_a_scene_is_deterministic_and_each_protocol_starts_from_the_same_state(

@@ -1,9 +1,9 @@
 import pybullet as pb
 import pytest
 
-from rsn.grasp.instruments import COUNTS, SHAPES, TYPES
-from rsn.grasp.rig import RigParams, new_world
-from rsn.grasp.scene import TRAY_HALF, build_world, make_layout, near_piles, piles_overlap
+from rsn.grasp.sim.instruments import COUNTS, SHAPES, TYPES
+from rsn.grasp.sim.piles import TRAY_HALF, build_world, make_layout, near_piles, piles_overlap
+from rsn.grasp.sim.world import RigParams, new_world
 from rsn.seeding import rng
 
 

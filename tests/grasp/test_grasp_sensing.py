@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from rsn.grasp.forces import contact_angle, contact_normal, face_tilt
-from rsn.grasp.magnet import MagnetParams, element_pulls, holding_curve
-from rsn.grasp.sensing_bench import _probe_case, summarise
+from rsn.grasp.control.forces import contact_angle, contact_normal, face_tilt
+from rsn.grasp.grasp_sensing_bench import _probe_case, summarise
+from rsn.grasp.sim.magnet import MagnetParams, element_pulls, holding_curve
 
 MAGNET = MagnetParams(
     holding_force=25.0,

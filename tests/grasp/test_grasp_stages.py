@@ -6,8 +6,11 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from rsn.grasp import calibrate_sigma, pose_figure, sensing_bench, simulate
-from rsn.grasp.protocol import FAILURES
+from rsn.grasp import grasp_calibrate_sigma as calibrate_sigma
+from rsn.grasp import grasp_pose_figure as pose_figure
+from rsn.grasp import grasp_sensing_bench as sensing_bench
+from rsn.grasp import grasp_simulate as simulate
+from rsn.grasp.studies.paired_scene import FAILURES
 from rsn.imagestore import write_store
 
 

@@ -4,10 +4,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from rsn.grasp.figure8 import contact_peaks
-from rsn.grasp.outcomes import trial_outcomes
-from rsn.grasp.summary import protocol_summary
-from rsn.grasp.traces import COLUMNS, read_trace, read_traces, write_trace
+from rsn.grasp.analysis.contact_peaks import contact_peaks
+from rsn.grasp.analysis.outcomes import trial_outcomes
+from rsn.grasp.analysis.protocol_summary import protocol_summary
+from rsn.grasp.analysis.traces import COLUMNS, read_trace, read_traces, write_trace
 
 SAMPLE = Path(__file__).parent / "data" / "sample_trace.csv"
 

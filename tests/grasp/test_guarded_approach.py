@@ -6,12 +6,13 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from rsn.grasp import forces as fz
-from rsn.grasp.calibration import VERTICAL
-from rsn.grasp.control import Gains, Logger, guarded_approach, hold, press, travel
-from rsn.grasp.geometry import axis_angle
-from rsn.grasp.rig import EndEffector, RigParams, new_world
-from rsn.grasp.scene import Layout, build_world
+from rsn.grasp.control import forces as fz
+from rsn.grasp.control.motions import Gains, Logger, guarded_approach, hold, press, travel
+from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import axis_angle
+from rsn.grasp.sim.piles import Layout, build_world
+from rsn.grasp.sim.world import RigParams, new_world
 
 OBLIQUE = VERTICAL @ axis_angle(np.array([1.0, 0.0, 0.0]), np.radians(50))
 

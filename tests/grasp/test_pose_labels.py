@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from rsn.grasp.pose_figure import pose_accuracy, read_labels
+from rsn.grasp.grasp_pose_figure import pose_accuracy, read_labels
 
 PILES = pd.DataFrame(
     {"original": [1, 1, 2, 2], "pile": [1, 2, 1, 2], "sigma_h": [0.01, 0.05, 0.02, 0.08]}

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from rsn.grasp import vec3
-from rsn.grasp.geometry import axis_angle, matrix_rows, rotation_vector
-from rsn.grasp.mount import Mount, Spring
-from rsn.grasp.rig import RigParams
+from rsn.grasp.sim import vec3
+from rsn.grasp.sim.geometry import axis_angle, matrix_rows, rotation_vector
+from rsn.grasp.sim.mount import Mount, Spring
+from rsn.grasp.sim.world import RigParams
 
 
 def _vectors(seed: int, count: int = 2000) -> np.ndarray:

@@ -8,13 +8,10 @@ import pandas as pd
 import pybullet as pb
 import pytest
 
-from rsn.grasp.camera import camera_view, plan_approach
-from rsn.grasp.rig import RigParams, new_world
-from rsn.grasp.scene import build_world
-from rsn.grasp.tray_clear import clear_tray
-from rsn.grasp.tray_figures import remaining_curves
-from rsn.grasp.tray_metrics import tray_metrics
-from rsn.grasp.tray_scene import (
+from rsn.grasp.analysis.tray_metrics import tray_metrics
+from rsn.grasp.figures.tray import remaining_curves
+from rsn.grasp.perception.camera import camera_view, plan_approach
+from rsn.grasp.sim.full_tray import (
     Tray,
     next_pile,
     on_tray,
@@ -22,6 +19,9 @@ from rsn.grasp.tray_scene import (
     settled_tray,
     split_piles,
 )
+from rsn.grasp.sim.piles import build_world
+from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.studies.tray_clearing import clear_tray
 from rsn.seeding import rng
 
 

@@ -7,9 +7,9 @@ import pandas as pd
 import pytest
 
 from rsn.grasp import grasp_tray
-from rsn.grasp.traces import PROTOCOLS
-from rsn.grasp.tray_figures import REMAINING, SNAPSHOTS
-from rsn.grasp.tray_metrics import CAUSES
+from rsn.grasp.analysis.traces import PROTOCOLS
+from rsn.grasp.analysis.tray_metrics import CAUSES
+from rsn.grasp.figures.tray import REMAINING, SNAPSHOTS
 
 
 def _sigma(cfg, write_depth_model) -> None:
@@ -51,7 +51,7 @@ def test_tray_stage_needs_a_protocol(stage_config, write_depth_model):
 
 
 def test_tray_stage_runs_the_known_protocols_and_names_the_others():
-    # arg runs once the adaptive protocol is in rsn.grasp.traces.PROTOCOLS.
+    # arg runs once the adaptive protocol is in rsn.grasp.analysis.traces.PROTOCOLS.
     known = [p for p in ("olg", "rg", "arg") if p in PROTOCOLS]
     assert grasp_tray._protocols({"protocols": ["olg", "rg", "arg", "xyz"]}) == (
         known,

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from rsn.grasp.traces import write_trace
+from rsn.grasp.analysis.traces import write_trace
 
 
 def trace(

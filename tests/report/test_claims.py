@@ -10,7 +10,7 @@ import pytest
 import yaml
 from omegaconf import OmegaConf
 
-from rsn.config import CONF_DIR
+from rsn.pipeline.config import CONF_DIR
 from rsn.report.claims import KINDS, diagnosis_values, run
 from rsn.report.metrics import lookup, read_metrics
 from rsn.report.verdicts import NOT_REPRODUCED, REPRODUCED

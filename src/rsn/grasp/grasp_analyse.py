@@ -1,30 +1,31 @@
 """DVC stage ``grasp_analyse``: the grasping experiment's numbers and figures, from traces.
 
-The stage reads force traces only (:mod:`rsn.grasp.traces`, per-trial columns in
-:mod:`rsn.grasp.outcomes`): ``grasp.source = sim`` reads the rig's (``paths.grasp_traces``);
-``grasp.source = logs`` reads a real robot's logs in the same format from the folder
-``grasp.logs``. With ``sim`` it also reads, when they exist, the rig's trial table
-(``paths.grasp_trials``: each trial's true pose class, for the misalignment per pose class) and
-its sensing bench (``paths.grasp_sensing_bench``, :mod:`rsn.grasp.sensing_errors`); sigma_ref
+The stage reads force traces only (:mod:`rsn.grasp.analysis.traces`, per-trial columns in
+:mod:`rsn.grasp.analysis.outcomes`): ``grasp.source = sim`` reads the rig's
+(``paths.grasp_traces``); ``grasp.source = logs`` reads a real robot's logs in the same format from
+the folder ``grasp.logs``. With ``sim`` it also reads, when they exist, the rig's trial table
+(``paths.grasp_trials``: each trial's true pose class, for the misalignment per pose class) and its
+sensing bench (``paths.grasp_sensing_bench``, :mod:`rsn.grasp.analysis.sensing_errors`); sigma_ref
 and its validation accuracy are copied from ``paths.grasp_sigma`` when that exists.
 
 Outputs, ``paths.grasp_metrics`` (headline-sized)::
 
-    {"rg" | "olg" | "arg": protocol_summary of the paper study (rsn.grasp.summary),
+    {"rg" | "olg" | "arg": protocol_summary of the paper study
+    (rsn.grasp.analysis.protocol_summary),
      "p_value": the paper's per-type paired one-tailed t-test, "rg_minus_olg" (and its
      "_ci"), "mcnemar_p": the paired difference in success and the exact one-sided McNemar
      test on the paper study's paired scenes, "false_alarm_share": the light instrument's
      share of its false alarms, "powered": paired_comparison of the powered study
-     (rsn.grasp.comparison) or None, "powered_protocols": {protocol: protocol_summary of the
-     powered study}, "powered_arg": paired_comparison of RG against the adaptive ARG in the
-     powered study (McNemar on double picks and on success) or None,
-     "sensitivity": [sensitivity_curve levels], "dose_response": the logistic curves and
-     OLG's added error at the paper's OLG rate (rsn.grasp.comparison.dose_response) or None,
-     "sensing": sensing_errors headline or None, "normal_error_deg": {true pose: {"n",
-     "optical", "approach": {"median", "p90"}}} of the powered study's approaches (sim only,
-     from the trial table) or None, "press_load_n": {protocol: {"n", "median", "p90",
-     "max", "over_limit"}} of the powered study's presses against the arm's force limit
-     ``grasp.rig.wrist_max_force`` (sim only) or None, "source", "paper", "figure8_trial", ...}
+     (rsn.grasp.analysis.comparison) or None, "powered_protocols": {protocol: protocol_summary of
+     the powered study}, "powered_arg": paired_comparison of RG against the adaptive ARG in the
+     powered study (McNemar on double picks and on success) or None, "sensitivity":
+     [sensitivity_curve levels], "dose_response": the logistic curves and OLG's added error at the
+     paper's OLG rate (rsn.grasp.analysis.comparison.dose_response) or None, "sensing":
+     sensing_errors headline or None, "normal_error_deg": {true pose: {"n", "optical", "approach":
+     {"median", "p90"}}} of the powered study's approaches (sim only, from the trial table) or None,
+     "press_load_n": {protocol: {"n", "median", "p90", "max", "over_limit"}} of the powered study's
+     presses against the arm's force limit ``grasp.rig.wrist_max_force`` (sim only) or None,
+     "source", "paper", "figure8_trial", ...}
 
 ``paths.grasp_reports/details.json`` (per batch, per type, per surface),
 ``paths.grasp_reports/per_instrument.csv`` (Figure 13's data) and the figures in
@@ -41,18 +42,23 @@ import numpy as np
 import pandas as pd
 from omegaconf import DictConfig, OmegaConf
 
-from rsn.grasp.comparison import (
+from rsn.grasp.analysis.comparison import (
     dose_response,
     paired_comparison,
     per_type_p,
     sensitivity_curve,
 )
-from rsn.grasp.figure8 import contact_peaks, figure8_trace
-from rsn.grasp.figures import sensing_figure, sensitivity_figure, success_figure, trace_figure
-from rsn.grasp.outcomes import trial_outcomes, with_true_pose
-from rsn.grasp.sensing_errors import read_sensing_bench, sensing_errors
-from rsn.grasp.summary import per_instrument_table, protocol_summary
-from rsn.grasp.traces import read_traces
+from rsn.grasp.analysis.contact_peaks import contact_peaks, figure8_trace
+from rsn.grasp.analysis.outcomes import trial_outcomes, with_true_pose
+from rsn.grasp.analysis.protocol_summary import per_instrument_table, protocol_summary
+from rsn.grasp.analysis.sensing_errors import read_sensing_bench, sensing_errors
+from rsn.grasp.analysis.traces import read_traces
+from rsn.grasp.figures.grasping import (
+    sensing_figure,
+    sensitivity_figure,
+    success_figure,
+    trace_figure,
+)
 from rsn.io import atomic_path, write_json
 
 

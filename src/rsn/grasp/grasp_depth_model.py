@@ -1,7 +1,7 @@
 """DVC stage ``grasp_depth_model``: the dataset's Kinect measured, the rig's camera fitted to it.
 
 1. *Real.* On every ``image_original`` scene of the segmentation dataset, the statistics of
-   :mod:`rsn.grasp.depth_statistics` (tray: the mayo mask less the LabelMe piles and what
+   :mod:`rsn.grasp.perception.depth_statistics` (tray: the mayo mask less the LabelMe piles and what
    stands off the tray's surface; piles: the LabelMe polygons, scalpel and retractor piles
    *isolated*), and the JPEG quality of the files.
 2. *Split.* The originals are split in two halves by a seeded permutation
@@ -35,7 +35,8 @@ Outputs: ``paths.grasp_depth_model`` (``real``, ``synthetic``, ``match``, ``ks_p
 ``parameters``, ``jpeg_quality``, ``split``) and the figure ``depth_model.png`` (real and
 synthetic crops side by side). Its ``parameters`` are the ``kinect`` camera of every stage
 that looks under ``grasp.camera.model: kinect``
-(:func:`rsn.grasp.depth_model.camera_settings`): what was measured flows on, nothing is typed in.
+(:func:`rsn.grasp.perception.depth_model.camera_settings`): what was measured flows on, nothing is
+typed in.
 """
 
 from __future__ import annotations
@@ -55,13 +56,13 @@ from tqdm import tqdm
 
 from rsn.augment.labelme import CLASSES
 from rsn.augment.segmentation_set import ORIGINALS, SEGMENTATION_DIR, read_original
-from rsn.grasp import depth_statistics as ds
-from rsn.grasp.camera import heightmap
-from rsn.grasp.depth_figure import depth_figure
-from rsn.grasp.depth_model import KinectParams, depth_image
-from rsn.grasp.instruments import SHAPES
-from rsn.grasp.rig import RigParams, new_world
-from rsn.grasp.scene import Layout, Placement, build_world, make_layout
+from rsn.grasp.figures.depth import depth_figure
+from rsn.grasp.perception import depth_statistics as ds
+from rsn.grasp.perception.camera import heightmap
+from rsn.grasp.perception.depth_model import KinectParams, depth_image
+from rsn.grasp.sim.instruments import SHAPES
+from rsn.grasp.sim.piles import Layout, Placement, build_world, make_layout
+from rsn.grasp.sim.world import RigParams, new_world
 from rsn.io import write_json
 from rsn.seeding import rng
 

@@ -1,17 +1,17 @@
 """DVC stage ``grasp_tray``: clearing whole trays under each protocol, paired (issue 13).
 
-``grasp.tray.trays`` seeded trays (:mod:`rsn.grasp.tray_scene`), each settled once and cleared
+``grasp.tray.trays`` seeded trays (:mod:`rsn.grasp.sim.full_tray`), each settled once and cleared
 under every protocol of ``grasp.tray.protocols`` from that same settled start
-(:mod:`rsn.grasp.tray_clear`), with the same camera noise per attempt number. Protocols that
-:data:`rsn.grasp.traces.PROTOCOLS` does not know yet (``arg`` before the adaptive protocol
-lands) are not run: a warning, and ``tray.json`` lists them under ``not_run``. The sensors are
-calibrated in the rig as in ``grasp_simulate``; sigma_ref comes from ``grasp_calibrate_sigma``.
-Trays and protocols run in parallel (joblib over ``cfg.jobs``; each job its own pybullet
-worlds, so the worker count never changes a result).
+(:mod:`rsn.grasp.studies.tray_clearing`), with the same camera noise per attempt number. Protocols
+that :data:`rsn.grasp.analysis.traces.PROTOCOLS` does not know yet (``arg`` before the adaptive
+protocol lands) are not run: a warning, and ``tray.json`` lists them under ``not_run``. The sensors
+are calibrated in the rig as in ``grasp_simulate``; sigma_ref comes from ``grasp_calibrate_sigma``.
+Trays and protocols run in parallel (joblib over ``cfg.jobs``; each job its own pybullet worlds, so
+the worker count never changes a result).
 
 Outputs: ``paths.grasp_tray_attempts`` (one row per attempt), ``paths.grasp_tray`` (the
-metrics per protocol, :mod:`rsn.grasp.tray_metrics`; simulated seconds only, wall time goes
-to MLflow) and the figures under ``paths.grasp_tray_figures`` (:mod:`rsn.grasp.tray_figures`).
+metrics per protocol, :mod:`rsn.grasp.analysis.tray_metrics`; simulated seconds only, wall time goes
+to MLflow) and the figures under ``paths.grasp_tray_figures`` (:mod:`rsn.grasp.figures.tray`).
 """
 
 from __future__ import annotations
@@ -25,17 +25,17 @@ from joblib import Parallel, delayed
 from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
 
-from rsn.grasp.calibration import calibrate, sensor_gains
-from rsn.grasp.control import Gains
-from rsn.grasp.depth_model import camera_settings
-from rsn.grasp.instruments import mayo_set
-from rsn.grasp.rig import RigParams, new_world
-from rsn.grasp.sigma import read_sigma_ref
-from rsn.grasp.traces import PROTOCOLS
-from rsn.grasp.tray_clear import clear_tray
-from rsn.grasp.tray_figures import remaining_figure, snapshot_figure
-from rsn.grasp.tray_metrics import tray_metrics
-from rsn.grasp.tray_scene import Tray, settled_tray
+from rsn.grasp.analysis.sigma_ref import read_sigma_ref
+from rsn.grasp.analysis.traces import PROTOCOLS
+from rsn.grasp.analysis.tray_metrics import tray_metrics
+from rsn.grasp.control.motions import Gains
+from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.figures.tray import remaining_figure, snapshot_figure
+from rsn.grasp.perception.depth_model import camera_settings
+from rsn.grasp.sim.full_tray import Tray, settled_tray
+from rsn.grasp.sim.instruments import mayo_set
+from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.studies.tray_clearing import clear_tray
 from rsn.io import atomic_path, write_json
 
 log = logging.getLogger("rsn")

@@ -516,11 +516,13 @@ stages:
     cmd: python stages/grasp_simulate.py --params params.yaml
     deps:
       - stages/grasp_simulate.py
+      - src/rsn/grasp/analysis/outcomes.py
       - src/rsn/grasp/analysis/sigma_ref.py
       - src/rsn/grasp/analysis/traces.py
       - src/rsn/grasp/control/adaptive.py
       - src/rsn/grasp/control/forces.py
       - src/rsn/grasp/control/motions.py
+      - src/rsn/grasp/control/protocols.py
       - src/rsn/grasp/control/sensor_calibration.py
       - src/rsn/grasp/grasp_simulate.py
       - src/rsn/grasp/perception/camera.py
@@ -639,6 +641,7 @@ stages:
       - src/rsn/grasp/control/adaptive.py
       - src/rsn/grasp/control/forces.py
       - src/rsn/grasp/control/motions.py
+      - src/rsn/grasp/control/protocols.py
       - src/rsn/grasp/control/sensor_calibration.py
       - src/rsn/grasp/figures/tray.py
       - src/rsn/grasp/grasp_tray.py

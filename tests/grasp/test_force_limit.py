@@ -6,8 +6,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from rsn.grasp.control.sensor_calibration import VERTICAL
 from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import VERTICAL
 from rsn.grasp.sim.piles import Layout, build_world
 from rsn.grasp.sim.world import RigParams, new_world
 

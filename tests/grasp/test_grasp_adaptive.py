@@ -13,14 +13,15 @@ from rsn.grasp.analysis.outcomes import trial_outcomes
 from rsn.grasp.control.adaptive import AdaptiveParams, held_load
 from rsn.grasp.control.forces import Calibration
 from rsn.grasp.control.motions import Logger, hold, travel
-from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.control.protocols import Pick, controller, pick
 from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import VERTICAL
 from rsn.grasp.sim.instruments import SHAPES
 from rsn.grasp.sim.magnet import GRAVITY
 from rsn.grasp.sim.piles import Layout, Placement, build_world, on_pad
 from rsn.grasp.sim.world import RigParams, new_world
 from rsn.grasp.studies.adaptive_known_loads import CASES, BenchCase, adaptive_bench, bench_trial
-from rsn.grasp.studies.paired_scene import SceneSpec, pick, run_scene
+from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.grasp.studies.positive_control import bench_world, top_down_approach
 from rsn.seeding import rng
 from rsn.stats import mean_interval
@@ -163,7 +164,8 @@ def test_arg_goes_back_once_for_a_target_its_shedding_let_go(rig_grasp, rig_cali
     approach = top_down_approach(np.array([x, y, shape.thickness]))
     with bench_world(layout, grasp, gains, rng(0, "test", "regrasp")) as (client, bodies, effector):
         log = Logger(effector, calibration, {"protocol": "arg", "instrument": "scalpel"})
-        outcome = pick(effector, "arg", calibration, grasp, approach, client, bodies[0], log)
+        state = Pick(effector, calibration, grasp, approach, client, bodies[0], log)
+        outcome = pick(state, controller("arg"))
         picked = on_pad(client, bodies)
     assert adaptive["regrasps"] == 1 and outcome["regrasps"] == 1
     phases = [row["phase"] for row in log.rows]

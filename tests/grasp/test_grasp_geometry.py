@@ -1,14 +1,14 @@
 """Frames and rotations: the relative rotation is exact, and a commanded move ends where told."""
 
 import numpy as np
-import pybullet as pb
 import pytest
 from scipy.spatial.transform import Rotation
 
 from rsn.grasp.control.motions import Logger, hold, travel
-from rsn.grasp.control.sensor_calibration import VERTICAL, plate_world
+from rsn.grasp.control.sensor_calibration import add_plate
 from rsn.grasp.sim.end_effector import EndEffector
 from rsn.grasp.sim.geometry import (
+    VERTICAL,
     angle_between,
     axis_angle,
     frame_from_axis,
@@ -18,7 +18,7 @@ from rsn.grasp.sim.geometry import (
     rotation_vector,
     slerp,
 )
-from rsn.grasp.sim.world import RigParams
+from rsn.grasp.sim.world import RigParams, rig_world
 
 FRAMES = Rotation.random(12, random_state=3).as_matrix()
 
@@ -56,8 +56,8 @@ def test_a_commanded_move_ends_at_the_commanded_pose(rig_grasp, rig_calibration)
     # there (within the sag of its springs under its weight).
     params = RigParams.from_config(rig_grasp["rig"])
     gains, calibration = rig_calibration
-    client = plate_world(params, np.array([0.0, 0.0, 1.0]))
-    try:
+    with rig_world(params) as (client, _):
+        add_plate(client, np.array([0.0, 0.0, 1.0]))
         start = np.array([0.0, 0.0, 0.1])
         effector = EndEffector(client, params, {}, gains, np.random.default_rng(0), start, VERTICAL)
         goal = VERTICAL @ axis_angle(np.array([1.0, 1.0, 0.0]), np.radians(25))
@@ -71,5 +71,3 @@ def test_a_commanded_move_ends_at_the_commanded_pose(rig_grasp, rig_calibration)
         assert np.degrees(relative_rotation(frame, goal)[1]) < 0.3
         assert [row["phase"] for row in log.rows] == ["move"] * len(log.rows)
         assert np.all(np.diff([row["time_s"] for row in log.rows]) > 0)
-    finally:
-        pb.disconnect(client)

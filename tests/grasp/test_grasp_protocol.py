@@ -2,7 +2,8 @@
 
 import pytest
 
-from rsn.grasp.studies.paired_scene import FAILURES, SceneSpec, run_scene
+from rsn.grasp.analysis.outcomes import FAILURES
+from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.grasp.studies.positive_control import control_trial
 
 
@@ -38,3 +39,46 @@ def test_positive_control_rg_aligns_a_face_tilted_20_degrees_and_picks_where_olg
     assert rg["misalignment_deg"] <= 3.0 and rg["n_picked"] == 1 and rg["corrections"] >= 1
     assert olg["n_picked"] == 0 and olg["failure"] in FAILURES
     assert 16.0 <= olg["misalignment_deg"] <= 19.0 and olg["corrections"] == 0
+
+
+def test_every_protocol_name_has_one_controller_and_the_schema_and_trace_format_agree():
+    from rsn.grasp.analysis.traces import PROTOCOLS
+    from rsn.grasp.control.protocols import CONTROLLERS, controller
+    from rsn.pipeline.schema import RULES
+
+    assert set(CONTROLLERS) == set(PROTOCOLS)
+    for key in ("grasp.protocols", "grasp.tray.protocols"):
+        assert set(RULES[key].choices) == set(PROTOCOLS), key
+    assert all(controller(name).name == name for name in PROTOCOLS)
+    with pytest.raises(ValueError, match="'vacuum': no controller; known"):
+        controller("vacuum")
+
+
+def test_a_protocol_that_lifts_as_another_branches_from_it_in_the_same_scene():
+    from rsn.grasp.studies.paired_scene import _branches
+
+    assert _branches(["olg", "rg", "arg"]) == [["olg"], ["rg", "arg"]]
+    assert _branches(["arg", "olg", "rg"]) == [["olg"], ["rg", "arg"]]
+    assert _branches(["arg"]) == [["arg"]] and _branches(["olg"]) == [["olg"]]
+
+
+def test_a_new_protocol_is_one_controller_class(rig_grasp, rig_calibration, monkeypatch):
+    # A controller that never approaches: the magnet switches on at the standoff, touching
+    # nothing, so the pick fails with no contact; everything else of the scene is as for RG.
+    from rsn.grasp.control import protocols
+
+    class Hover(protocols.Controller):
+        name = "hover"
+
+        def approach(self, pick, *, standoff):
+            return 0, False
+
+    monkeypatch.setitem(protocols.CONTROLLERS, "hover", Hover())
+    gains, calibration = rig_calibration
+    spec = SceneSpec("powered", "hemostat", 0, 0)
+    (hover_trace, hover), (_, rg) = run_scene(
+        spec, ["hover", "rg"], rig_grasp, 1, calibration, gains, 0.0075
+    )
+    assert hover["protocol"] == "hover" and hover["n_picked"] == 0
+    assert hover["failure"] == "no_contact" and hover["contact"] is False
+    assert "approach" not in set(hover_trace["phase"]) and hover["pose"] == rg["pose"]

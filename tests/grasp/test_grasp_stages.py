@@ -10,7 +10,7 @@ from rsn.grasp import grasp_calibrate_sigma as calibrate_sigma
 from rsn.grasp import grasp_pose_figure as pose_figure
 from rsn.grasp import grasp_sensing_bench as sensing_bench
 from rsn.grasp import grasp_simulate as simulate
-from rsn.grasp.studies.paired_scene import FAILURES
+from rsn.grasp.analysis.outcomes import FAILURES
 from rsn.imagestore import write_store
 
 

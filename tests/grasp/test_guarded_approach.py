@@ -8,9 +8,8 @@ import pytest
 
 from rsn.grasp.control import forces as fz
 from rsn.grasp.control.motions import Gains, Logger, guarded_approach, hold, press, travel
-from rsn.grasp.control.sensor_calibration import VERTICAL
 from rsn.grasp.sim.end_effector import EndEffector
-from rsn.grasp.sim.geometry import axis_angle
+from rsn.grasp.sim.geometry import VERTICAL, axis_angle
 from rsn.grasp.sim.piles import Layout, build_world
 from rsn.grasp.sim.world import RigParams, new_world
 

@@ -25,7 +25,7 @@ from rsn.grasp.perception.depth_model import camera_settings
 from rsn.grasp.perception.pose import estimate_pose
 from rsn.grasp.sim.instruments import TYPES
 from rsn.grasp.sim.piles import build_world, make_layout, pile_is_standing
-from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.sim.world import rig_world
 from rsn.io import atomic_path, write_json
 from rsn.seeding import rng
 
@@ -34,17 +34,13 @@ def validation_scene(index: int, grasp: dict, seed: int) -> dict:
     """Settle validation scene `index` and return its ``sigma_h`` and truth."""
     stream = rng(seed, "grasp", "validation", index)
     layout = make_layout(TYPES[index % len(TYPES)], stream, standing_fraction=0.5)
-    params = RigParams.from_config(grasp["rig"])
-    client = new_world(params)
-    try:
+    with rig_world(grasp["rig"]) as (client, params):
         bodies, _ = build_world(client, layout)
         for _ in range(int(round(grasp["settle_s"] / grasp["rig"]["time_step"]))):
             pb.stepSimulation(physicsClientId=client)
         standing = pile_is_standing(client, bodies, layout)
         members = [i for i, p in enumerate(layout.placements) if p.pile == layout.target_pile]
         depth, mask, _ = camera_view(client, bodies, members, grasp["camera"], stream)
-    finally:
-        pb.disconnect(client)
     pose = estimate_pose(mask, depth, name=f"validation scene {index}", **grasp["pose"]["hough"])
     return {"scene": index, "sigma_h": pose.sigma_h, "standing": standing}
 

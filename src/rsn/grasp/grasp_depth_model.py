@@ -62,7 +62,7 @@ from rsn.grasp.perception.camera import heightmap
 from rsn.grasp.perception.depth_model import KinectParams, depth_image
 from rsn.grasp.sim.instruments import SHAPES
 from rsn.grasp.sim.piles import Layout, Placement, build_world, make_layout
-from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.sim.world import rig_world
 from rsn.io import write_json
 from rsn.seeding import rng
 
@@ -107,9 +107,7 @@ def synthetic_field(
 ) -> Field:
     """Cast synthetic scene `index` of `kind` ("isolated" or "pile") of `split` (module doc)."""
     stream = rng(seed, "grasp", "depth-model", split, kind, index)
-    params = RigParams.from_config(grasp["rig"])
-    client = new_world(params)
-    try:
+    with rig_world(grasp["rig"]) as (client, params):
         if kind == "isolated":
             name = ISOLATED_CLASSES[index % len(ISOLATED_CLASSES)]
             yaw = float(stream.uniform(0, np.pi))
@@ -151,8 +149,6 @@ def synthetic_field(
             size=tuple(grasp["camera"]["roi"]),
             resolution=grasp["camera"]["resolution"],
         )
-    finally:
-        pb.disconnect(client)
     pile = _hull(np.isin(label, members), grow)
     # The bare tray as on the dataset's images: off every instrument and pile by margin_px.
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * margin + 1,) * 2)

@@ -23,18 +23,12 @@ from omegaconf import DictConfig, OmegaConf
 
 from rsn.grasp.control import forces as fz
 from rsn.grasp.control.motions import Gains, Logger, servo_flush
-from rsn.grasp.control.sensor_calibration import (
-    VERTICAL,
-    calibrate,
-    plate_world,
-    probe,
-    sensor_gains,
-)
+from rsn.grasp.control.sensor_calibration import add_plate, calibrate, probe, sensor_gains
 from rsn.grasp.sim.end_effector import EndEffector
-from rsn.grasp.sim.geometry import angle_between, axis_angle
+from rsn.grasp.sim.geometry import VERTICAL, angle_between, axis_angle
 from rsn.grasp.sim.instruments import SHAPES, TYPES
 from rsn.grasp.sim.piles import instrument_shape
-from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.io import atomic_path
 from rsn.seeding import rng
 
@@ -64,28 +58,25 @@ def _probe_case(case: dict, grasp: dict, seed: int, calibration) -> dict:
     gains = Gains.from_config(grasp["control"])
     gain = sensor_gains(seed, params.sensor_gain_spread)
     noise = rng(seed, "grasp", "bench", case["surface"], case["true_tilt_deg"], case["azimuth_deg"])
-    if case["surface"] == "plate":
-        surface = _tilted(case["azimuth_deg"], case["true_tilt_deg"])[:, 2]
-        client, start = plate_world(params, surface), VERTICAL
-        aim = np.zeros(3)
-    else:
-        shape = SHAPES[case["surface"]]
-        client = new_world(params)
-        body = pb.createMultiBody(
-            0, instrument_shape(client, case["surface"]), physicsClientId=client
-        )
-        pb.resetBasePositionAndOrientation(
-            body, [0, 0, shape.thickness / 2], [0, 0, 0, 1], physicsClientId=client
-        )
-        surface = np.array([0.0, 0.0, 1.0])
-        start = _tilted(case["azimuth_deg"], case["true_tilt_deg"])
-        aim = np.array([*_shank_centre(case["surface"]), shape.thickness])
-    try:
+    with rig_world(params) as (client, _):
+        if case["surface"] == "plate":
+            surface = _tilted(case["azimuth_deg"], case["true_tilt_deg"])[:, 2]
+            add_plate(client, surface)
+            start, aim = VERTICAL, np.zeros(3)
+        else:
+            shape = SHAPES[case["surface"]]
+            body = pb.createMultiBody(
+                0, instrument_shape(client, case["surface"]), physicsClientId=client
+            )
+            pb.resetBasePositionAndOrientation(
+                body, [0, 0, shape.thickness / 2], [0, 0, 0, 1], physicsClientId=client
+            )
+            surface = np.array([0.0, 0.0, 1.0])
+            start = _tilted(case["azimuth_deg"], case["true_tilt_deg"])
+            aim = np.array([*_shank_centre(case["surface"]), shape.thickness])
         effector = EndEffector(client, params, {}, gain, noise, aim + start[:, 2] * 0.02, start)
         effector.step(params.steps_per_read * 12)
         normal, wrist = measure(effector, calibration, gains, aim, start)
-    finally:
-        pb.disconnect(client)
     return {
         **case,
         "estimated_tilt_deg": float(np.degrees(angle_between(start[:, 2], normal))),

@@ -33,6 +33,7 @@ from joblib import Parallel, delayed
 from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
 
+from rsn.grasp.analysis.outcomes import STUDIES
 from rsn.grasp.analysis.sigma_ref import read_sigma_ref
 from rsn.grasp.analysis.traces import PROTOCOLS, write_trace
 from rsn.grasp.control.motions import Gains
@@ -42,8 +43,6 @@ from rsn.grasp.sim.instruments import TYPES
 from rsn.grasp.sim.world import RigParams
 from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.io import atomic_path, write_json
-
-STUDIES = ("paper", "powered", "sensitivity")
 
 
 def scene_specs(grasp: dict) -> list[SceneSpec]:

@@ -20,7 +20,6 @@ import logging
 import time
 
 import pandas as pd
-import pybullet as pb
 from joblib import Parallel, delayed
 from omegaconf import DictConfig, OmegaConf
 from tqdm import tqdm
@@ -34,7 +33,7 @@ from rsn.grasp.figures.tray import remaining_figure, snapshot_figure
 from rsn.grasp.perception.depth_model import camera_settings
 from rsn.grasp.sim.full_tray import Tray, settled_tray
 from rsn.grasp.sim.instruments import mayo_set
-from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.grasp.studies.tray_clearing import clear_tray
 from rsn.io import atomic_path, write_json
 
@@ -42,15 +41,11 @@ log = logging.getLogger("rsn")
 
 
 def _settle(index: int, grasp: dict, seed: int) -> Tray:
-    params = RigParams.from_config(grasp["rig"])
-    client = new_world(params)
-    try:
+    with rig_world(grasp["rig"]) as (client, params):
         steps = int(round(grasp["settle_s"] / params.time_step))
         return settled_tray(
             client, index, seed, standing_fraction=grasp["standing_fraction"], settle_steps=steps
         )
-    finally:
-        pb.disconnect(client)
 
 
 def _protocols(settings: dict) -> tuple[list[str], list[str]]:

@@ -61,12 +61,3 @@ def select_candidates(counts: pd.DataFrame, fold_of: pd.Series, folds: int) -> p
         best = int(np.argmax(scores))
         rows.append({"fold": fold, "candidate": candidates[best], "training_max_f1": scores[best]})
     return pd.DataFrame(rows)
-
-
-def selected_counts(
-    counts: pd.DataFrame, fold_of: pd.Series, selection: pd.DataFrame
-) -> pd.DataFrame:
-    """The rows of each sample under its outer fold's chosen candidate."""
-    chosen = dict(zip(selection["fold"], selection["candidate"], strict=True))
-    wanted = counts["sample"].map(fold_of).map(chosen)
-    return counts[counts["candidate"] == wanted].reset_index(drop=True)

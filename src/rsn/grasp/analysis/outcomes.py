@@ -40,7 +40,6 @@ FAILURES = ("no_contact", "weak_hold", "lost_in_lift", "lost_in_transfer", "knoc
 UNRECORDED = "unrecorded"
 PAIR_KEY = ("study", "instrument", "added_angle_deg", "scene")
 _INTEGER = ("scene", "batch")
-_FLOAT = ("added_angle_deg", "misalignment_deg")
 
 
 def trial_outcomes(

@@ -35,7 +35,7 @@ If the current falls to ``min_current`` without the load falling to one instrume
 controller transfers what it holds (a false alarm it could not shed); if the target lets go
 first (its seat is the weaker one), what is left is transferred: the pad sees one instrument,
 not necessarily the target. If nothing hangs (the lift came up empty, or the target went with
-the extra), it goes back down for it (REGRASP, in :func:`rsn.grasp.studies.paired_scene.finish`):
+the extra), it goes back down for it (REGRASP, in :func:`rsn.grasp.control.protocols.finish`):
 the target lies on or fell back onto the pile it came from, where RG's guarded approach along the
 same axis finds it (or whatever now lies there) and its loop aligns the face again. RG, which weighs
 nothing, cannot tell an empty lift from a full one.
@@ -49,8 +49,8 @@ import numpy as np
 
 from rsn.grasp.control import forces as fz
 from rsn.grasp.control.motions import Logger, hold, travel
-from rsn.grasp.control.sensor_calibration import VERTICAL
 from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import VERTICAL
 from rsn.grasp.sim.magnet import GRAVITY
 
 SHED_PHASE = "shed"

@@ -18,11 +18,10 @@ import pybullet as pb
 from rsn.grasp.control import forces as fz
 from rsn.grasp.control.motions import Gains, Logger, guarded_approach, hold, press, travel
 from rsn.grasp.sim.end_effector import EndEffector
-from rsn.grasp.sim.geometry import axis_angle, frame_from_axis, quaternion
-from rsn.grasp.sim.world import RigParams, new_world
+from rsn.grasp.sim.geometry import VERTICAL, axis_angle, frame_from_axis, quaternion
+from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.seeding import rng
 
-VERTICAL = frame_from_axis(np.array([0.0, 0.0, 1.0]))
 PROVISIONAL = 1.0  # tilt gain before it is fitted
 
 
@@ -31,9 +30,8 @@ def sensor_gains(seed: int, spread: float) -> np.ndarray:
     return 1.0 + rng(seed, "grasp", "sensor-gains").uniform(-spread, spread, 4)
 
 
-def plate_world(params: RigParams, normal: np.ndarray) -> int:
-    """A world holding a static 100 mm steel plate through the origin with unit `normal`."""
-    client = new_world(params)
+def add_plate(client: int, normal: np.ndarray) -> None:
+    """Add a static 100 mm steel plate through the origin with unit `normal` (3,) to `client`."""
     rotation = frame_from_axis(normal)
     plate = pb.createCollisionShape(
         pb.GEOM_BOX, halfExtents=[0.05, 0.05, 0.005], physicsClientId=client
@@ -45,7 +43,6 @@ def plate_world(params: RigParams, normal: np.ndarray) -> int:
         baseOrientation=quaternion(rotation),
         physicsClientId=client,
     )
-    return client
 
 
 def probe(
@@ -77,8 +74,8 @@ def calibrate(
     gain_tilts_deg: list[float],
 ) -> fz.Calibration:
     """Calibrate the rig's sensors (module doc); returns min, max and the tilt gain."""
-    client = plate_world(params, np.array([0.0, 0.0, 1.0]))
-    try:
+    with rig_world(params) as (client, _):
+        add_plate(client, np.array([0.0, 0.0, 1.0]))
         ready = np.array([0.0, 0.0, 0.05])
         noise = rng(seed, "grasp", "calibration")
         effector = EndEffector(client, params, {}, sensor_gain, noise, ready, VERTICAL)
@@ -111,6 +108,4 @@ def calibrate(
             tangents.append((np.tan(theta), np.tan(np.radians(tilt))))
         x, y = np.array(tangents).T
         tilt_gain = float((x @ y) / max(x @ x, 1e-12))
-    finally:
-        pb.disconnect(client)
     return fz.Calibration(minimum, maximum, tilt_gain)

@@ -49,11 +49,6 @@ def _rodrigues(cross: np.ndarray | None, angle: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * cross @ cross
 
 
-def rotation_angle(rotation: np.ndarray) -> float:
-    """The angle in radians ``[0, pi]`` of a rotation matrix ``(3, 3)``."""
-    return float(np.arccos(np.clip((np.trace(rotation) - 1) / 2, -1.0, 1.0)))
-
-
 def relative_rotation(start: np.ndarray, end: np.ndarray) -> tuple[np.ndarray, float]:
     """The body-fixed turn from frame `start` to frame `end`: unit axis ``(3,)`` and angle.
 
@@ -108,6 +103,9 @@ def frame_from_axis(axis: np.ndarray, roll_reference: np.ndarray | None = None) 
         x = np.array([0.0, 1.0, 0.0]) - z * z[1]
     x = x / np.linalg.norm(x)
     return np.column_stack([x, np.cross(z, x), z])
+
+
+VERTICAL = frame_from_axis(np.array([0.0, 0.0, 1.0]))  # face down: the ready pose
 
 
 def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:

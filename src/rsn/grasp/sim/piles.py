@@ -27,7 +27,10 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from rsn.grasp.sim.end_effector import EndEffector
+from rsn.grasp.sim.geometry import VERTICAL, matrix
 from rsn.grasp.sim.instruments import SHAPES, TYPES, mayo_set
+from rsn.grasp.sim.world import RigParams
 
 TRAY_HALF = (0.240, 0.170)  # m, half extents of the tray's top surface
 WALL_HEIGHT = 0.020
@@ -36,6 +39,8 @@ PAD_HALF = (0.100, 0.120)
 SLOT_X = (-0.120, 0.120)
 SLOT_Y = (0.105, 0.0, -0.105)  # back, middle, front row
 FRICTION = {"tray": 0.8, "instrument": 0.45}
+PARK = np.array([PAD_CENTRE[0], PAD_CENTRE[1], 0.15])  # the end effector waits over the pad
+PARK_READS = 6  # guard reads the disc settles on its springs at PARK before a pick
 
 
 @dataclass(frozen=True)
@@ -232,6 +237,23 @@ def build_world(
     return bodies, {"tray": tray, "pad": pad}
 
 
+def parked_effector(
+    client: int,
+    params: RigParams,
+    bodies: list[int],
+    layout: Layout,
+    gains: np.ndarray,
+    noise: np.random.Generator,
+) -> EndEffector:
+    """The end effector face down at :data:`PARK`, over the built `layout` (`bodies`).
+
+    Every instrument is steel of its type's thickness (the magnet's circuit); `gains` ``(4,)``
+    are the sensors' fixed gains and `noise` their random stream.
+    """
+    steel = {b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)}
+    return EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
+
+
 def piles_overlap(client: int, bodies: list[int], layout: Layout) -> bool:
     """Whether any two instruments of different piles interpenetrate at their spawn poses."""
     for i, body in enumerate(bodies):
@@ -284,6 +306,11 @@ def pile_is_standing(client: int, bodies: list[int], layout: Layout) -> bool:
         b for b, p in zip(bodies, layout.placements, strict=True) if p.pile == layout.target_pile
     ]
     return float(np.mean([face_tilt(client, body) for body in members])) > np.pi / 4
+
+
+def face_normal(client: int, body: int) -> np.ndarray:
+    """A body's face normal ``(3,)``: its local ``z`` in the world frame."""
+    return matrix(pb.getBasePositionAndOrientation(body, physicsClientId=client)[1])[:, 2]
 
 
 def face_tilt(client: int, body: int) -> float:

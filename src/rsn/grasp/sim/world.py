@@ -7,7 +7,7 @@ block ends.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
@@ -78,12 +78,17 @@ def new_world(params: RigParams) -> int:
 
 
 @contextmanager
-def rig_world(rig) -> Iterator[tuple[int, RigParams]]:
-    """A new world for the ``grasp.rig`` mapping `rig`: yields ``(client, params)``.
+def rig_world(rig: Mapping | RigParams) -> Iterator[tuple[int, RigParams]]:
+    """A new world (:func:`new_world`) for `rig`: yields ``(client, params)``.
+
+    Parameters
+    ----------
+    rig : mapping or RigParams
+        The ``grasp.rig`` config node, or parameters already built from it.
 
     The client is disconnected when the block ends, also on an exception.
     """
-    params = RigParams.from_config(rig)
+    params = rig if isinstance(rig, RigParams) else RigParams.from_config(rig)
     client = new_world(params)
     try:
         yield client, params

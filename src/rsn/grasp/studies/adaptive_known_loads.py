@@ -26,9 +26,9 @@ import pandas as pd
 import pybullet as pb
 
 from rsn.grasp.control.motions import Logger
+from rsn.grasp.control.protocols import ADAPTIVE_KEYS, Pick, approach_and_lift, controller, finish
 from rsn.grasp.sim.instruments import SHAPES
 from rsn.grasp.sim.piles import Layout, Placement, on_pad
-from rsn.grasp.studies.paired_scene import ADAPTIVE_KEYS, approach_and_lift, finish
 from rsn.grasp.studies.positive_control import bench_world, top_down_approach
 from rsn.seeding import rng
 
@@ -67,7 +67,7 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
     -------
     dict
         ``case, protocol, true_held_g, true_held_count, partly_carried, n_picked`` and the
-        adaptive keys of :func:`rsn.grasp.studies.paired_scene.pick` (``sensed_g`` etc.; None under
+        adaptive keys of :func:`rsn.grasp.control.protocols.pick` (``sensed_g`` etc.; None under
         RG).
     """
     target = SHAPES[case.target]
@@ -85,14 +85,11 @@ def bench_trial(case: BenchCase, protocol: str, grasp: dict, calibration, gains)
     noise = rng(0, "grasp", "adaptive-bench", case.name)
     with bench_world(layout, grasp, gains, noise) as (client, bodies, effector):
         log = Logger(effector, calibration, {"protocol": protocol, "instrument": case.target})
-        lifted = approach_and_lift(
-            effector, protocol, calibration, grasp, approach, client, bodies[0], log
-        )
+        state = Pick(effector, calibration, grasp, approach, client, bodies[0], log)
+        lifted = approach_and_lift(state, controller(protocol))
         held, partly = _carried(client, bodies, effector)
         truth = 1000 * sum(effector.magnet.mass(body) for body in held)
-        outcome = finish(
-            effector, protocol, calibration, grasp, approach, client, bodies[0], log, lifted
-        )
+        outcome = finish(state, controller(protocol), lifted)
         picked = len(on_pad(client, bodies))
     return {
         "case": case.name,

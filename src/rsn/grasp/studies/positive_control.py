@@ -13,14 +13,13 @@ from contextlib import contextmanager
 import numpy as np
 import pybullet as pb
 
-from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.control.motions import Logger
+from rsn.grasp.control.protocols import Pick, controller, pick
 from rsn.grasp.perception.camera import Approach
-from rsn.grasp.sim.end_effector import EndEffector
-from rsn.grasp.sim.geometry import axis_angle
+from rsn.grasp.sim.geometry import VERTICAL, axis_angle
 from rsn.grasp.sim.instruments import SHAPES
-from rsn.grasp.sim.piles import Layout, Placement, build_world, on_pad
-from rsn.grasp.sim.world import RigParams, new_world
-from rsn.grasp.studies.paired_scene import PARK, pick
+from rsn.grasp.sim.piles import Layout, Placement, build_world, on_pad, parked_effector
+from rsn.grasp.sim.world import rig_world
 from rsn.seeding import rng
 
 SETTLE_STEPS = 40  # the bench piles come to rest on the bare tray
@@ -38,7 +37,7 @@ def control_trial(
     -------
     dict
         ``misalignment_deg``, ``failure``, ``n_picked``
-        (:func:`rsn.grasp.studies.paired_scene.pick`).
+        (:func:`rsn.grasp.control.protocols.pick`).
     """
     shape = SHAPES[name]
     layout = Layout(
@@ -51,7 +50,9 @@ def control_trial(
     )
     noise = rng(0, "grasp", "control", protocol)
     with bench_world(layout, grasp, gains, noise) as (client, bodies, effector):
-        outcome = pick(effector, protocol, calibration, grasp, approach, client, bodies[0])
+        log = Logger(effector, calibration, {"protocol": protocol})
+        state = Pick(effector, calibration, grasp, approach, client, bodies[0], log)
+        outcome = pick(state, controller(protocol))
         picked = len(on_pad(client, bodies))
     failure = "" if picked else outcome["failure"]
     return {**outcome, "failure": failure, "n_picked": picked}
@@ -75,15 +76,8 @@ def bench_world(layout: Layout, grasp: dict, gains, noise) -> Iterator[tuple]:
     Yields ``(client, bodies, effector)``; the world is disconnected on exit. Every placement
     is steel (its instrument's thickness); `noise` is the sensors' random stream.
     """
-    params = RigParams.from_config(grasp["rig"])
-    client = new_world(params)
-    try:
+    with rig_world(grasp["rig"]) as (client, params):
         bodies, _ = build_world(client, layout)
         for _ in range(SETTLE_STEPS):
             pb.stepSimulation(physicsClientId=client)
-        steel = {
-            b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
-        }
-        yield client, bodies, EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
-    finally:
-        pb.disconnect(client)
+        yield client, bodies, parked_effector(client, params, bodies, layout, gains, noise)

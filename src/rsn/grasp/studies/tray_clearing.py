@@ -15,14 +15,14 @@ the
    ``dynamic_margin_mm`` of the chosen pile (the piles farther off stay where they lie, as in the
    trial scenes: the gripper and what it carries never reach them; simulating them would cost
    most of the time), the end effector parked over the pad, and
-   :func:`rsn.grasp.studies.paired_scene.pick` under `protocol`.
+   :func:`rsn.grasp.control.protocols.pick` under `protocol`.
 4. *Count*: what lies on the pad was cleared (two or more: a double pick); what left the tray
    elsewhere was dropped off it. Both are taken away; everything else keeps its pose for the
    next attempt (no body is moved between attempts).
 
 It stops when the tray is empty, when no pile shows ``min_pixels`` pixels, or after
 ``attempts_per_instrument`` x 31 attempts. An attempt's failure cause is the pick's
-(:data:`rsn.grasp.studies.paired_scene.FAILURES`) or ``no_plan``, for attempts that clear nothing.
+(:data:`rsn.grasp.control.protocols.FAILURES`) or ``no_plan``, for attempts that clear nothing.
 """
 
 from __future__ import annotations
@@ -34,17 +34,20 @@ import numpy as np
 import pybullet as pb
 
 from rsn.grasp.control.motions import Logger
-from rsn.grasp.control.sensor_calibration import VERTICAL
+from rsn.grasp.control.protocols import Pick, controller, pick
 from rsn.grasp.perception.camera import camera_view, heightmap, plan_approach
-from rsn.grasp.sim.end_effector import EndEffector
 from rsn.grasp.sim.full_tray import PART, Tray, next_pile, on_tray, pile_masks, split_piles
-from rsn.grasp.sim.instruments import SHAPES
-from rsn.grasp.sim.piles import TRAY_HALF, Layout, build_world, near_piles, on_pad
-from rsn.grasp.sim.world import RigParams, new_world
-from rsn.grasp.studies.paired_scene import PARK, pick
+from rsn.grasp.sim.piles import (
+    PARK_READS,
+    TRAY_HALF,
+    Layout,
+    build_world,
+    near_piles,
+    on_pad,
+    parked_effector,
+)
+from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.seeding import rng
-
-PARK_READS = 6  # guard reads the disc settles on its springs before a pick (as in a trial)
 
 
 def clear_tray(
@@ -64,7 +67,7 @@ def clear_tray(
     ----------
     tray : Tray
     protocol : str
-        A protocol :func:`rsn.grasp.studies.paired_scene.pick` knows.
+        A protocol with a controller (:data:`rsn.grasp.control.protocols.CONTROLLERS`).
     grasp : dict
         The ``grasp`` config (``tray``, ``rig``, ``camera``, ``pose``, ``noise``, ``control``,
         ``dynamic_margin_mm``).
@@ -145,8 +148,7 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
     # and the piles within reach of it (dynamic in the pick), in a static world of what is left.
     settings = grasp["tray"]
     layout = _subset(tray.layout, left, -1)
-    client = new_world(params)
-    try:
+    with rig_world(params) as (client, _):
         bodies, _ = build_world(client, layout, poses=[poses[i] for i in left], dynamic=set())
         height, label, _ = tray_overview(client, bodies, settings["overview_resolution"])
         piles: dict[int, list[int]] = {}
@@ -184,8 +186,6 @@ def _look(tray, left, poses, grasp, params, failures, view_rng, sigma_ref):
         near = near_piles(client, bodies, replace(layout, target_pile=pile // PART), margin=margin)
         moving = {left[k] for k, p in enumerate(layout.placements) if p.pile in near}
         return height, pile, (approach, left[under], moving)
-    finally:
-        pb.disconnect(client)
 
 
 def _under(client: int, bodies: list[int], members: list[int], aim: np.ndarray) -> int:
@@ -211,26 +211,16 @@ def _pick(tray, left, poses, plan, protocol, grasp, params, calibration, gains, 
             replace(p, pile=int(i in moving)) for i, p in zip(left, layout.placements, strict=True)
         ],
     )
-    client = new_world(params)
-    try:
+    with rig_world(params) as (client, _):
         bodies, _ = build_world(client, layout, poses=[poses[i] for i in left], dynamic={1})
-        steel = {
-            b: SHAPES[p.name].thickness for b, p in zip(bodies, layout.placements, strict=True)
-        }
-        effector = EndEffector(client, params, steel, gains, noise, PARK, VERTICAL)
+        effector = parked_effector(client, params, bodies, layout, gains, noise)
         effector.step(params.steps_per_read * PARK_READS)
         start = effector.time
         log = Logger(effector, calibration, {"protocol": protocol})
-        outcome = pick(
-            effector,
-            protocol,
-            calibration,
-            grasp,
-            approach,
-            client,
-            bodies[left.index(target)],
-            log,
+        state = Pick(
+            effector, calibration, grasp, approach, client, bodies[left.index(target)], log
         )
+        outcome = pick(state, controller(protocol))
         outcome["duration_s"] = effector.time - start
         on_the_pad = set(on_pad(client, bodies))
         moved = list(poses)
@@ -242,8 +232,6 @@ def _pick(tray, left, poses, plan, protocol, grasp, params, calibration, gains, 
                 picked.append(left[k])
             elif not on_tray(pose[0]):
                 dropped.append(left[k])
-    finally:
-        pb.disconnect(client)
     return outcome, moved, picked, dropped
 
 

@@ -162,7 +162,7 @@ stages:
       - src/rsn/seeding.py
       - src/rsn/segmentation/baseline_frames.py
       - src/rsn/segmentation/baseline_selection.py
-      - src/rsn/segmentation/baseline_stage.py
+      - src/rsn/segmentation/baseline_study.py
       - src/rsn/segmentation/baselines.py
       - src/rsn/segmentation/evaluation.py
       - src/rsn/segmentation/folds.py
@@ -198,7 +198,7 @@ stages:
       - src/rsn/seeding.py
       - src/rsn/segmentation/baseline_frames.py
       - src/rsn/segmentation/baseline_selection.py
-      - src/rsn/segmentation/baseline_stage.py
+      - src/rsn/segmentation/baseline_study.py
       - src/rsn/segmentation/baselines.py
       - src/rsn/segmentation/evaluation.py
       - src/rsn/segmentation/folds.py

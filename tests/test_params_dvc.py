@@ -1,4 +1,4 @@
-"""A bad parameter or a bad robot log never costs an output (issue 24), through real ``dvc repro``.
+"""A bad parameter or a bad robot log never costs an output, through real ``dvc repro``.
 
 The workspace is a copy of the repository whose every stage output is a stand-in file recorded
 with ``dvc commit`` (only ``check_params`` runs for real, so that its token is the real one):

@@ -1,4 +1,4 @@
-"""The configuration's schema (rsn.pipeline.schema): every bad parameter of issue 24 is one line
+"""The configuration's schema (rsn.pipeline.schema): every bad parameter is one line
 naming the key, its value and what is allowed, and a random mutation of params.yaml never passes."""
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ def test_every_profile_is_valid(profile: str, compose_config) -> None:
     assert schema.problems(config) == []
 
 
-# The cases of issue 24, each with the one line it now gives.
+# The bad parameters users met, each with the one line it now gives.
 CASES = {
     "misspelt key beside the real one": (
         lambda p: _set(p, "segmentation.fodls", 5),

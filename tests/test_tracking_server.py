@@ -1,4 +1,4 @@
-"""No run is lost silently (issue 24): a relative store anywhere, and a real ``mlflow server`` on
+"""No run is lost silently: a relative store anywhere, and a real ``mlflow server`` on
 127.0.0.1, up, stopped before the run, and killed during it."""
 
 from __future__ import annotations

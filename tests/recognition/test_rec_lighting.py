@@ -162,7 +162,7 @@ def test_the_smooth_field_explains_a_gradient_not_a_shadow():
 def test_the_shading_mask_survives_a_cast_shadow_across_the_instrument(kind, angle_deg):
     # A synthetic instrument on the pad, a hard shadow halving the light over the right 45 %
     # of the picture (across the instrument): the shading mask is the known instrument; the
-    # quadratic field's outlines the shadow (today's failure, issue 23).
+    # quadratic field's outlines the shadow (the quadratic background's failure).
     height, width = 236, 300
     image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
     truth = instrument_mask(height, width, kind, angle_deg=angle_deg)

@@ -15,7 +15,7 @@ one half, and their intersections with the first mask are integer pixel counts. 
 (different sizes and crops) two originals are duplicates when their grey 64 x 48 thumbnails
 correlate >= ``cross_class``.
 
-Why these defaults (issue 12.4): the published set has two byte-identical pairs (scalpel
+Why these defaults: the published set has two byte-identical pairs (scalpel
 13 = 14, Babcock 12 = 13) and one pair moved by ~11 px (scissors 2 and 13, IoU 0.91), which a
 12 px translation-only search at IoU 0.85 finds; it misses pairs of one pose moved by 16-20 px or
 turned by a few degrees (scalpel 7/9: IoU 0.90 at 3 degrees and (19, -12) px; Babcock 7/10: 0.79;
@@ -23,7 +23,7 @@ scissors 1/15: 0.77 at 16 px). An instrument put back on the pad by hand drifts 
 degrees and a few tens of pixels, and the augmentation mirrors every original, so a mirrored
 pose is the same sample too (scalpel 9/17: 0.80 mirrored). Turns of 45 degrees and more (what
 the augmentation adds) are not searched: that far, a pose is another layout of the pad (how
-much the recognition features see through turns is issue 12.3's caveat). Below 1, the
+much the recognition features see through turns is the robustness study's caveat). Below 1, the
 best-aligned IoUs of the originals form a continuum with no gap (0.82, 0.80, 0.79, 0.77, 0.76,
 0.75, 0.73, 0.73, 0.67, ...; thin masks lose IoU fast to a pixel of misalignment), so the
 threshold is a convention: the config's 0.75 merges the pairs named above, all of which look

@@ -1,4 +1,4 @@
-"""DVC stage ``grasp_tray``: clearing whole trays under each protocol, paired (issue 13).
+"""DVC stage ``grasp_tray``: clearing whole trays under each protocol, paired.
 
 ``grasp.tray.trays`` seeded trays (:mod:`rsn.grasp.sim.full_tray`), each settled once and cleared
 under every protocol of ``grasp.tray.protocols`` from that same settled start

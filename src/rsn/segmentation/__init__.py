@@ -9,5 +9,5 @@ ratio of eq. 5 (:mod:`.backprojection`, :mod:`.fold_scores`), the smoothed-ratio
 (:mod:`.folds`), precision-recall curves and bootstrap intervals (:mod:`.evaluation`,
 :mod:`.method_curves`, :mod:`.bootstrap`), and one module per stage: :mod:`.segment_proposed`,
 :mod:`.segment_proposed_plus`, :mod:`.segment_grabcut`, :mod:`.segment_snake` (both through
-:mod:`.baseline_stage`) and :mod:`.segment_report`.
+:mod:`.baseline_study`) and :mod:`.segment_report`.
 """

@@ -1,6 +1,6 @@
 """Stage ``segment_grabcut``: the grabCut baseline on the compared frames.
 
-Orchestration shared with the other baseline: :func:`rsn.segmentation.baseline_stage.run_baseline`
+Orchestration shared with the other baseline: :func:`rsn.segmentation.baseline_study.run_baseline`
 (outputs in ``paths.segmentation_grabcut`` and ``paths.segmentation_reports/grabcut.json``).
 """
 
@@ -10,7 +10,7 @@ from typing import Any
 
 from omegaconf import DictConfig
 
-from rsn.segmentation.baseline_stage import run_baseline
+from rsn.segmentation.baseline_study import run_baseline
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -1,6 +1,6 @@
 """Stage ``segment_snake``: the snake baseline on the compared frames.
 
-Orchestration shared with the other baseline: :func:`rsn.segmentation.baseline_stage.run_baseline`
+Orchestration shared with the other baseline: :func:`rsn.segmentation.baseline_study.run_baseline`
 (outputs in ``paths.segmentation_snake`` and ``paths.segmentation_reports/snake.json``).
 """
 
@@ -10,7 +10,7 @@ from typing import Any
 
 from omegaconf import DictConfig
 
-from rsn.segmentation.baseline_stage import run_baseline
+from rsn.segmentation.baseline_study import run_baseline
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

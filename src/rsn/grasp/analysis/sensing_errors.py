@@ -1,4 +1,4 @@
-"""How well the force sensors measure tilt: the calibration bench's errors (issue 9, item 1).
+"""How well the force sensors measure tilt: the sensing bench's errors.
 
 The rig's sensing bench presses the end effector onto surfaces at known tilts and azimuths
 and writes one row per probe (``paths.grasp_sensing_bench``, CSV): ``surface`` (a steel plate

@@ -206,10 +206,10 @@ def pick(state: Pick, protocol: Controller) -> dict:
     """Run one pick of `state` under `protocol`; the outcome at each stage.
 
     Returns ``misalignment_deg`` (face to the target's face at switch-on), ``failure`` (the
-    first stage that failed, :data:`FAILURES`, for a trial that picks nothing),
-    ``corrections``, ``contact``, ``press_load_n`` and :data:`ADAPTIVE_KEYS` (None, and
-    ``n_sheds`` 0, ``current`` 1 and ``regrasps`` 0, but under ARG; after an ARG regrasp the
-    outcome is the regrasp's).
+    first stage that failed, :data:`rsn.grasp.analysis.outcomes.FAILURES`, for a trial that picks
+    nothing), ``corrections``, ``contact``, ``press_load_n`` and :data:`ADAPTIVE_KEYS` (None, and
+    ``n_sheds`` 0, ``current`` 1 and ``regrasps`` 0, but under ARG; after an ARG regrasp the outcome
+    is the regrasp's).
     """
     return finish(state, protocol, approach_and_lift(state, protocol))
 

@@ -19,15 +19,15 @@ What a sensor reads is its spring's force: ``raw = gain * (preload + k * compres
 noise``, with a fixed per-sensor gain spread (the placement imbalance the paper's calibration
 removes). Pressed flush on a surface, the disc tilts on its springs by the angle between the
 wrist and the surface, so the up/down and left/right differences measure that tilt
-(:mod:`rsn.grasp.sensing`); beyond ``P r / (2 k r_s**2)`` for a press ``P`` the disc rests
-on its rim and the difference only tells the direction.
+(:func:`rsn.grasp.control.forces.face_tilt`); beyond ``P r / (2 k r_s**2)`` for a press ``P`` the
+disc rests on its rim and the difference only tells the direction.
 
 Magnet (:mod:`rsn.grasp.sim.magnet`): face elements (equal-area rings) cast rays along the axis
 up to ``reach``; each element facing steel pulls it at the hit point and the reaction acts on
 the disc; a part the magnet holds passes a share of the flux on to the steel touching it.
 
 Sampling. Physics runs at ``time_step``; the loads are read at ``guard_hz`` (the guarded
-move's loop, :mod:`rsn.grasp.reactive`) and averaged over each ``sample_hz`` (paper: 5 Hz)
+move's loop, :mod:`rsn.grasp.control.motions`) and averaged over each ``sample_hz`` (paper: 5 Hz)
 period for the logged trace.
 """
 

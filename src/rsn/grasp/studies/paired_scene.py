@@ -13,7 +13,7 @@ A scene (paper, "Reactive Grasping Protocol" and experiment):
 
 Per trial: ``misalignment_deg``, the angle between the magnet face and the target's face at
 switch-on (NaN when the face does not reach the target: no alignment to speak of), and
-``failure``, the first thing that went wrong (:data:`rsn.grasp.control.protocols.FAILURES`).
+``failure``, the first thing that went wrong (:data:`rsn.grasp.analysis.outcomes.FAILURES`).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Clearing a whole tray, one pick at a time, under one protocol (issue 13, a scrub nurse's task).
+"""Clearing a whole tray, one pick at a time, under one protocol: a scrub nurse's task.
 
 From a settled tray (:func:`rsn.grasp.sim.full_tray.settled_tray`), each attempt:
 
@@ -22,7 +22,7 @@ the
 
 It stops when the tray is empty, when no pile shows ``min_pixels`` pixels, or after
 ``attempts_per_instrument`` x 31 attempts. An attempt's failure cause is the pick's
-(:data:`rsn.grasp.control.protocols.FAILURES`) or ``no_plan``, for attempts that clear nothing.
+(:data:`rsn.grasp.analysis.outcomes.FAILURES`) or ``no_plan``, for attempts that clear nothing.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""What stages ``segment_grabcut`` and ``segment_snake`` do, for either baseline.
+"""The baseline study that stages ``segment_grabcut`` and ``segment_snake`` each run for one method.
 
 Reads the segmentation set; segments the compared frames with every candidate at every operating
 point (:mod:`rsn.segmentation.baseline_frames`, cached per frame in

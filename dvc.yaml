@@ -246,6 +246,7 @@ stages:
       - src/rsn/segmentation/method_curves.py
       - src/rsn/segmentation/report_figures.py
       - src/rsn/segmentation/segment_report.py
+      - src/rsn/stats.py
       - ${paths.segmentation_set}
       - ${paths.segmentation_proposed}
       - ${paths.segmentation_proposed_plus}
@@ -313,6 +314,7 @@ stages:
       - src/rsn/recognition/figures.py
       - src/rsn/figures.py
       - src/rsn/seeding.py
+      - src/rsn/stats.py
       - src/rsn/imagestore.py
       - src/rsn/recognition/background.py
       - src/rsn/recognition/extract.py
@@ -393,6 +395,7 @@ stages:
       - src/rsn/recognition/figures.py
       - src/rsn/figures.py
       - src/rsn/seeding.py
+      - src/rsn/stats.py
       - src/rsn/imagestore.py
       - ${paths.recognition}
       - ${paths.recognition_reports}/search.json
@@ -658,6 +661,7 @@ stages:
       - src/rsn/grasp/studies/tray_clearing.py
       - src/rsn/io.py
       - src/rsn/seeding.py
+      - src/rsn/stats.py
       - ${paths.params_check}
       - ${paths.grasp_sigma}
       - ${paths.grasp_depth_model}

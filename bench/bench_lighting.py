@@ -32,7 +32,7 @@ from omegaconf import OmegaConf
 from threadpoolctl import threadpool_limits
 
 from rsn.dataset.archive import MIRROR_ENV
-from rsn.recognition.bootstrap import group_weights, interval, resampled_accuracy
+from rsn.recognition.bootstrap import accuracy_interval, group_weights
 from rsn.recognition.chain import describe, locate
 from rsn.recognition.evaluation import NOT_FOUND, fit_predict, grouped_folds
 from rsn.recognition.perturb import LIGHTING, Perturbation
@@ -154,7 +154,7 @@ def main() -> None:
             row.append(f"{ious.mean():.3f} / {np.quantile(ious, 0.1):.3f}")
             predicted = scored(features)
             correct = predicted == labels[test_rows]
-            ci = interval(resampled_accuracy(correct, groups[test_rows], weights))
+            ci = accuracy_interval(correct, groups[test_rows], weights)
             accuracies.append(
                 f"{correct.mean():.3f} [{ci['low']:.3f}, {ci['high']:.3f}] "
                 f"({np.count_nonzero(predicted == NOT_FOUND)})"

@@ -1,5 +1,8 @@
-"""The grasping experiment's tests and intervals: rates, paired outcomes and per-type means.
+"""The project's statistics: rates, paired outcomes, means and group-bootstrap intervals.
 
+Rates and paired outcomes (the grasping experiment):
+
+* :func:`ratio`: a rate of two counts, None when it has no denominator.
 * :func:`wilson_interval`: the Wilson score interval of a rate ``k / n`` (the score interval
   behaves at 0 and 1 and at small ``n``, where the Wald interval collapses; scipy's
   ``binomtest(...).proportion_ci(method="wilson")``).
@@ -13,6 +16,22 @@
 * :func:`per_type_t_test`: the paper's paired one-tailed t-test over the per-instrument-type
   success rates ("Reactive Grasping Experiment": p = 0.029), with a defined p when the
   per-type differences have no spread.
+
+The group bootstrap (recognition, segmentation, the tray study): samples that share a source
+(the augmented variants of one original image, the rotations of one original, the attempts on
+one tray) are not independent, so a resample draws whole groups with replacement.
+
+* :func:`bootstrap_weights`: how often each group is drawn, per resample (for statistics that
+  are weighted sums over groups); :func:`bootstrap_indices`: which groups are drawn (for
+  statistics recomputed on the drawn groups).
+* :func:`percentile_interval`: the percentile interval of the resampled statistic.
+* :func:`bootstrap_p`: the one-sided bootstrap p that a difference is positive,
+  ``(1 + #{resampled difference <= 0}) / (1 + resamples)`` (the +1s keep a finite number of
+  resamples from claiming p = 0).
+* :func:`paired_bootstrap`: both for a difference ``A - B`` resampled on the same groups.
+
+Intervals are ``(low, high)`` tuples; :func:`low_high` writes one as the ``{"low", "high"}``
+of the JSON metrics.
 """
 
 from __future__ import annotations
@@ -24,6 +43,27 @@ import numpy as np
 from scipy import stats
 
 _SAME = 1e-12  # per-type differences closer than this are equal (floating-point rounding)
+
+
+def ratio(numerator: float, denominator: float) -> float | None:
+    """``numerator / denominator`` of two counts as a float; None when ``denominator == 0``.
+
+    An empty denominator (no attempts, no successes) leaves the rate undefined, and JSON has no
+    NaN: None is written as null (an array built with ``dtype=float`` reads it as NaN).
+
+    Raises
+    ------
+    ValueError
+        For a negative denominator (counts are never negative).
+    """
+    if denominator < 0:
+        raise ValueError(f"ratio: the denominator is a count, got {denominator}")
+    return float(numerator / denominator) if denominator else None
+
+
+def low_high(bounds: tuple[float, float] | None) -> dict[str, float] | None:
+    """The interval `bounds` ``(low, high)`` as ``{"low": low, "high": high}``; None stays None."""
+    return None if bounds is None else {"low": bounds[0], "high": bounds[1]}
 
 
 def wilson_interval(
@@ -160,6 +200,125 @@ def per_type_t_test(first: Sequence[float], second: Sequence[float]) -> float | 
     return float(stats.ttest_rel(first, second, alternative="greater").pvalue)
 
 
+def bootstrap_weights(groups: int, *, resamples: int, rng: int | np.random.Generator) -> np.ndarray:
+    """How often each of `groups` groups is drawn, in each of `resamples` resamples.
+
+    Each resample draws `groups` groups with replacement (a multinomial of `groups` draws,
+    each group equally likely).
+
+    Parameters
+    ----------
+    groups : int
+        Number of groups, at least 1.
+    resamples : int, keyword-only
+        Number of resamples, at least 1.
+    rng : int or numpy.random.Generator, keyword-only
+        A seed, or a generator (drawn from, so its state advances).
+
+    Returns
+    -------
+    (resamples, groups) int64 ndarray
+        Every row sums to `groups`.
+    """
+    _check_resampling(groups, resamples)
+    return np.random.default_rng(rng).multinomial(
+        groups, np.full(groups, 1.0 / groups), size=resamples
+    )
+
+
+def bootstrap_indices(groups: int, *, resamples: int, rng: int | np.random.Generator) -> np.ndarray:
+    """The groups drawn (with replacement, `groups` per resample) in each of `resamples`.
+
+    Parameters
+    ----------
+    groups : int
+        Number of groups, at least 1.
+    resamples : int, keyword-only
+        Number of resamples, at least 1.
+    rng : int or numpy.random.Generator, keyword-only
+        A seed, or a generator (drawn from, so its state advances).
+
+    Returns
+    -------
+    (resamples, groups) int64 ndarray
+        Group indices in ``[0, groups)``.
+    """
+    _check_resampling(groups, resamples)
+    return np.random.default_rng(rng).integers(0, groups, size=(resamples, groups))
+
+
+def percentile_interval(values: np.ndarray, *, confidence: float = 0.95) -> tuple[float, float]:
+    """The percentile interval of the resampled statistic `values`.
+
+    Parameters
+    ----------
+    values : (R,) float array-like
+        The statistic on each resample. A NaN makes both ends NaN: leave out resamples where
+        the statistic is undefined first if they should not count.
+    confidence : float, keyword-only
+        Two-sided coverage, in (0, 1): the ends are the ``(1 - confidence) / 2`` and
+        ``(1 + confidence) / 2`` quantiles (numpy's linear interpolation).
+
+    Returns
+    -------
+    (low, high) : (float, float)
+    """
+    _check_confidence(confidence)
+    values = np.asarray(values, float)
+    if values.ndim != 1 or not len(values):
+        raise ValueError(f"percentile_interval: need a non-empty (R,) array, got {values.shape}")
+    tail = (1 - confidence) / 2
+    low, high = np.quantile(values, [tail, 1 - tail])
+    return float(low), float(high)
+
+
+def bootstrap_p(differences: np.ndarray) -> float:
+    """One-sided bootstrap p that a difference is positive (module docstring).
+
+    Parameters
+    ----------
+    differences : (R,) float array-like
+        The difference on each resample; NaN resamples count as positive (not ``<= 0``).
+
+    Returns
+    -------
+    float
+        ``(1 + #{differences <= 0}) / (1 + R)``, in ``[1 / (1 + R), 1]``.
+    """
+    differences = np.asarray(differences, float)
+    if differences.ndim != 1 or not len(differences):
+        raise ValueError(f"bootstrap_p: need a non-empty (R,) array, got {differences.shape}")
+    return float((1 + np.count_nonzero(differences <= 0)) / (1 + len(differences)))
+
+
+def paired_bootstrap(
+    first: np.ndarray, second: np.ndarray, *, confidence: float = 0.95
+) -> tuple[tuple[float, float], float]:
+    """Interval and one-sided p of ``first - second``, both resampled on the same groups.
+
+    Parameters
+    ----------
+    first, second : (R,) float array-like
+        The two statistics on each of the same `R` resamples (row ``r`` of one
+        :func:`bootstrap_weights` or :func:`bootstrap_indices` for both).
+    confidence : float, keyword-only
+
+    Returns
+    -------
+    interval : (float, float)
+        :func:`percentile_interval` of the resampled differences.
+    p : float
+        :func:`bootstrap_p` of "first > second".
+    """
+    first, second = np.asarray(first, float), np.asarray(second, float)
+    if first.shape != second.shape:
+        raise ValueError(
+            f"paired_bootstrap: need the same resamples for both, got {first.shape}, {second.shape}"
+        )
+    differences = first - second
+    return percentile_interval(differences, confidence=confidence), bootstrap_p(differences)
+
+
 def _phi(table: np.ndarray) -> float:
     # Newcombe's phi: the table's correlation, shrunk by n/2 when positive (his continuity step),
     # zero when a margin is empty.
@@ -175,3 +334,10 @@ def _phi(table: np.ndarray) -> float:
 def _check_confidence(confidence: float) -> None:
     if not 0 < confidence < 1:
         raise ValueError(f"confidence = {confidence}: must lie in (0, 1)")
+
+
+def _check_resampling(groups: int, resamples: int) -> None:
+    if groups < 1:
+        raise ValueError(f"bootstrap: need at least one group to resample, got {groups}")
+    if resamples < 1:
+        raise ValueError(f"bootstrap: resamples = {resamples}, need at least one")

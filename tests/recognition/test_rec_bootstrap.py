@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from rsn.recognition.bootstrap import (
+    accuracy_interval,
     group_weights,
-    interval,
     paired_difference,
     resampled_accuracy,
 )
@@ -33,9 +33,7 @@ def test_interval_widens_with_fewer_groups_and_holds_the_truth():
         groups = np.repeat(np.arange(n_groups), 32)
         # Correctness shared within a group (one photograph): the groups are the samples.
         correct = np.repeat(rng.random(n_groups) < 0.9, 32)
-        ci = interval(
-            resampled_accuracy(correct, groups, group_weights(groups, resamples=2000, seed=2))
-        )
+        ci = accuracy_interval(correct, groups, group_weights(groups, resamples=2000, seed=2))
         low, high = ci["low"], ci["high"]
         assert low <= correct.mean() <= high
         widths.append(high - low)

@@ -81,8 +81,10 @@ def test_bad_bootstrap_settings_are_errors():
     common = {"estimates": {}, "confidence": 0.95, "rng": rng(1)}
     with pytest.raises(ValueError, match="different numbers of originals"):
         bootstrap_intervals({"a": counts, "b": other}, [], resamples=10, **common)
-    with pytest.raises(ValueError, match="segmentation.bootstrap"):
+    with pytest.raises(ValueError, match="resamples = 0"):
         bootstrap_intervals({"a": counts}, [], resamples=0, **common)
+    with pytest.raises(ValueError, match="confidence < 1"):
+        bootstrap_intervals({"a": counts}, [], resamples=10, **{**common, "confidence": 1.0})
 
 
 def test_per_original_counts_sum_to_the_pooled_curve():

@@ -3,11 +3,11 @@
 The unit of resampling is the cross-validation group (an original with all its augmented
 variants): the 32 variants of one original are one photograph of one instrument, not 32
 independent samples. A resample draws groups with replacement and keeps every image of a drawn
-group; its accuracy is the drawn groups' correct predictions over their images. Paired
-differences (A - B) use the same drawn groups for both, so their interval is that of the
-difference on the same images. Intervals are percentile intervals; each difference also
-carries the one-sided bootstrap p-value of "A is better than B",
-``(1 + #{resampled difference <= 0}) / (1 + resamples)``.
+group (:func:`rsn.stats.bootstrap_weights`); its accuracy is the drawn groups' correct
+predictions over their images. Paired differences (A - B) use the same drawn groups for both,
+so their interval is that of the difference on the same images. Intervals are percentile
+intervals; each difference also carries the one-sided bootstrap p-value of "A is better than
+B" (:func:`rsn.stats.paired_bootstrap`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from rsn.stats import bootstrap_weights, low_high, paired_bootstrap, percentile_interval
+
 
 def group_weights(groups: np.ndarray, *, resamples: int, seed: int) -> np.ndarray:
     """``(resamples, G)`` int64: how often each of the `G` distinct groups is drawn.
@@ -23,15 +25,12 @@ def group_weights(groups: np.ndarray, *, resamples: int, seed: int) -> np.ndarra
     Parameters
     ----------
     groups : (N,) int
-        Group of each image (order of the columns: ``np.unique(groups)``).
+        Group of each image (order of the columns: ``np.unique(groups)``, as
+        :func:`resampled_accuracy` reads them).
     resamples : int, keyword-only
     seed : int, keyword-only
     """
-    if resamples < 1:
-        raise ValueError(f"resamples={resamples}: need at least one")
-    n_groups = len(np.unique(groups))
-    rng = np.random.default_rng(seed)
-    return rng.multinomial(n_groups, np.full(n_groups, 1.0 / n_groups), size=resamples)
+    return bootstrap_weights(len(np.unique(groups)), resamples=resamples, rng=seed)
 
 
 def resampled_accuracy(correct: np.ndarray, groups: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -42,30 +41,31 @@ def resampled_accuracy(correct: np.ndarray, groups: np.ndarray, weights: np.ndar
     return (weights @ hits) / (weights @ sizes)
 
 
-def interval(values: np.ndarray, *, level: float = 0.95) -> dict[str, float]:
-    """The percentile interval ``{"low", "high"}`` of `values` at `level`."""
-    tail = 100 * (1 - level) / 2
-    low, high = np.percentile(values, [tail, 100 - tail])
-    return {"low": float(low), "high": float(high)}
+def accuracy_interval(
+    correct: np.ndarray, groups: np.ndarray, weights: np.ndarray
+) -> dict[str, float]:
+    """The 95 % percentile interval ``{"low", "high"}`` of the accuracy of `correct` ``(N,)``."""
+    return low_high(percentile_interval(resampled_accuracy(correct, groups, weights)))
 
 
 def paired_difference(
     correct_a: np.ndarray, correct_b: np.ndarray, groups: np.ndarray, weights: np.ndarray
 ) -> dict[str, float | dict[str, float]]:
-    """Accuracy of A minus that of B on the same images, with its interval and one-sided p.
+    """Accuracy of A minus that of B on the same images, with its 95 % interval and one-sided p.
 
     Returns
     -------
     dict
         ``difference`` (pooled), ``ci`` ``{low, high}`` and ``p`` (of A > B).
     """
-    a = resampled_accuracy(correct_a, groups, weights)
-    b = resampled_accuracy(correct_b, groups, weights)
-    resampled = a - b
+    bounds, p = paired_bootstrap(
+        resampled_accuracy(correct_a, groups, weights),
+        resampled_accuracy(correct_b, groups, weights),
+    )
     return {
         "difference": float(np.mean(correct_a) - np.mean(correct_b)),
-        "ci": interval(resampled),
-        "p": float((1 + np.count_nonzero(resampled <= 0)) / (1 + len(resampled))),
+        "ci": low_high(bounds),
+        "p": p,
     }
 
 
@@ -76,8 +76,7 @@ def accuracy_intervals(
     ``correct[feature][classifier]`` ``(N,)``."""
     return {
         feature: {
-            name: interval(resampled_accuracy(hits, groups, weights))
-            for name, hits in by_classifier.items()
+            name: accuracy_interval(hits, groups, weights) for name, hits in by_classifier.items()
         }
         for feature, by_classifier in correct.items()
     }

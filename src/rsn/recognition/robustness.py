@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 from joblib import Parallel, delayed
 
-from rsn.recognition.bootstrap import group_weights, interval, resampled_accuracy
+from rsn.recognition.bootstrap import accuracy_interval, group_weights
 from rsn.recognition.evaluation import NOT_FOUND, fit_predict, grouped_folds
 from rsn.recognition.extract import describe_store
 from rsn.recognition.perturb import Perturbation
@@ -246,7 +246,7 @@ def cell_table(
         correct = values == labels
         return {
             "accuracy": float(np.mean(correct)),
-            "ci": interval(resampled_accuracy(correct, groups, weights)),
+            "ci": accuracy_interval(correct, groups, weights),
             "agreement": float(np.mean(values == clean)),
             "not_found": int(np.count_nonzero(values == NOT_FOUND)),
             # Found but misclassified (a shadow's strip taken for an instrument, say).

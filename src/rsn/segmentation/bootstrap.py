@@ -10,8 +10,7 @@ was drawn, and is scored exactly as the point estimate is (:func:`best_point`, :
 Paired differences (method A - method B) use the same resampled originals for both methods, so
 the interval reflects the spread of the difference on the same frames, not of each score alone.
 Intervals are percentile intervals. Each difference also carries the one-sided bootstrap p-value
-of "A is better than B", ``(1 + #{resampled difference <= 0}) / (1 + resamples)`` (the +1s keep
-a finite number of resamples from claiming p = 0).
+of "A is better than B" (:func:`rsn.stats.paired_bootstrap`).
 """
 
 from __future__ import annotations
@@ -22,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rsn.segmentation.evaluation import best_point, curve_from_counts, pr_auc
+from rsn.stats import bootstrap_weights, low_high, paired_bootstrap, percentile_interval
 
 
 @dataclass(frozen=True)
@@ -96,24 +96,16 @@ def bootstrap_intervals(
     originals = {len(counts.positives) for counts in methods.values()}
     if len(originals) != 1:
         raise ValueError(f"methods are counted on different numbers of originals: {originals}")
-    count = originals.pop()
-    if resamples < 1 or not 0 < confidence < 1:
-        raise ValueError(
-            "segmentation.bootstrap: resamples must be >= 1 and 0 < confidence < 1, got "
-            f"{resamples} and {confidence}"
-        )
-    weights = rng.multinomial(count, np.full(count, 1.0 / count), size=resamples)
+    if not 0 < confidence < 1:
+        # Checked before the resamples are scored, the slow part.
+        raise ValueError(f"segmentation.bootstrap: need 0 < confidence < 1, got {confidence}")
+    weights = bootstrap_weights(originals.pop(), resamples=resamples, rng=rng)
     samples = {
         name: np.array([counts.scores(row) for row in weights]) for name, counts in methods.items()
     }
-    tails = 100 * np.array([(1 - confidence) / 2, (1 + confidence) / 2])
 
     def interval(values: np.ndarray) -> dict[str, float]:
-        low, high = np.percentile(values, tails)
-        return {"low": float(low), "high": float(high)}
-
-    def p_value(difference: np.ndarray) -> float:
-        return float((1 + np.count_nonzero(difference <= 0)) / (1 + resamples))
+        return low_high(percentile_interval(values, confidence=confidence))
 
     per_method = {
         name: {"max_f1_ci": interval(values[:, 0]), "auc_ci": interval(values[:, 1])}
@@ -122,13 +114,11 @@ def bootstrap_intervals(
     paired = {}
     for first, second in pairs:
         point = np.subtract(estimates[first], estimates[second])
-        difference = samples[first] - samples[second]
-        paired[f"{first}-{second}"] = {
-            "max_f1": float(point[0]),
-            "max_f1_ci": interval(difference[:, 0]),
-            "max_f1_p": p_value(difference[:, 0]),
-            "auc": float(point[1]),
-            "auc_ci": interval(difference[:, 1]),
-            "auc_p": p_value(difference[:, 1]),
-        }
+        entry = {}
+        for column, score in enumerate(("max_f1", "auc")):
+            bounds, p = paired_bootstrap(
+                samples[first][:, column], samples[second][:, column], confidence=confidence
+            )
+            entry |= {score: float(point[column]), f"{score}_ci": low_high(bounds), f"{score}_p": p}
+        paired[f"{first}-{second}"] = entry
     return per_method, paired

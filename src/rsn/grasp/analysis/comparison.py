@@ -26,9 +26,15 @@ import numpy as np
 import pandas as pd
 
 from rsn.grasp.analysis.outcomes import PAIR_KEY
-from rsn.grasp.analysis.protocol_summary import failure_counts, interval, misalignment
+from rsn.grasp.analysis.protocol_summary import failure_counts, misalignment, wilson_ci
 from rsn.seeding import rng
-from rsn.stats import mcnemar_p, paired_difference_interval, per_type_t_test
+from rsn.stats import (
+    low_high,
+    mcnemar_p,
+    paired_difference_interval,
+    per_type_t_test,
+    percentile_interval,
+)
 
 PROTOCOLS = ("rg", "olg")
 
@@ -181,13 +187,14 @@ def dose_response(
     for _ in range(resamples):
         sample = {a: p.iloc[stream.integers(0, len(p), len(p))] for a, p in pairs.items()}
         draws.append(fit_all(sample))
-    tail = (1 - confidence) / 2 * 100
 
     def band(values):
-        values = np.asarray([v for v in values if v is not None and np.isfinite(v)])
-        if values.size < 0.5 * resamples:
+        # A resample's fit may have no crossing: the band is over the resamples that have one,
+        # and none when fewer than half do.
+        values = [v for v in values if v is not None and np.isfinite(v)]
+        if len(values) < 0.5 * resamples:
             return None
-        return [float(np.percentile(values, tail)), float(np.percentile(values, 100 - tail))]
+        return list(percentile_interval(values, confidence=confidence))
 
     limit = 4 * max(levels)
     crossing = _crossing(point["olg"], target_rate, limit)
@@ -246,14 +253,12 @@ def _paired_outcome(pairs: pd.DataFrame, outcome: str, protocols, *, confidence:
             protocol: {
                 "count": int(hits.sum()),
                 "rate": float(hits.mean()) if n else None,
-                "ci": interval(int(hits.sum()), n, confidence=confidence),
+                "ci": wilson_ci(int(hits.sum()), n, confidence=confidence),
             }
             for protocol, hits in ((first, hit_first), (second, hit_second))
         },
         f"{first}_minus_{second}": float(hit_first.mean() - hit_second.mean()) if n else None,
-        f"{first}_minus_{second}_ci": None
-        if difference is None
-        else {"low": difference[0], "high": difference[1]},
+        f"{first}_minus_{second}_ci": low_high(difference),
         "mcnemar_p": mcnemar_p(int(table[0, 1]), int(table[1, 0])) if n else None,
     }
 
@@ -272,7 +277,7 @@ def _false_alarms(
             "per_trial": per_trial[protocol]["rate"],
             "per_trial_ci": per_trial[protocol]["ci"],
             "per_success": count / successes if successes else None,
-            "per_success_ci": interval(count, successes, confidence=confidence),
+            "per_success_ci": wilson_ci(count, successes, confidence=confidence),
         }
     alarms = paired[paired["false_alarm"]]
     light = int((alarms["instrument"] == light_instrument).sum())
@@ -284,7 +289,7 @@ def _false_alarms(
         "total": len(alarms),
         "light_instrument": light_instrument,
         f"{light_instrument}_share": light / len(alarms) if len(alarms) else None,
-        f"{light_instrument}_share_ci": interval(light, len(alarms), confidence=confidence),
+        f"{light_instrument}_share_ci": wilson_ci(light, len(alarms), confidence=confidence),
     }
 
 

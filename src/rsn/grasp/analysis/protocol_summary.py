@@ -4,8 +4,8 @@ The paper's definitions ("Reactive Grasping Experiment"): a pick succeeds when a
 instrument reaches the pad; a false alarm lifts more than one, and the paper's false-alarm rate
 divides by the successful picks ("6 out of the 46 successful picks ... 13 %"): that is
 ``false_alarm_rate`` (interval ``false_alarm_ci``); ``false_alarms_per_trial`` divides by every
-trial. Every rate carries a Wilson interval (:func:`rsn.stats.wilson_interval`) as
-``{"low", "high"}``, or None when it has no trials.
+trial. Every rate (:func:`rsn.stats.ratio`: None without a denominator) carries a Wilson
+interval (:func:`wilson_ci`) as ``{"low", "high"}``, or None when it has no trials.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from rsn.grasp.analysis.outcomes import FAILURES, UNRECORDED
-from rsn.stats import mean_interval, wilson_interval
+from rsn.stats import low_high, mean_interval, ratio, wilson_interval
 
 
 def protocol_summary(rows: pd.DataFrame, *, confidence: float = 0.95) -> dict:
@@ -62,19 +62,18 @@ def rates(rows: pd.DataFrame, *, confidence: float = 0.95) -> dict:
         "trials": trials,
         "successes": successes,
         "false_alarms": false_alarms,
-        "success_rate": _ratio(successes, trials),
-        "success_ci": interval(successes, trials, confidence=confidence),
-        "false_alarm_rate": _ratio(false_alarms, successes) if successes else 0.0,
-        "false_alarm_ci": interval(false_alarms, successes, confidence=confidence),
-        "false_alarms_per_trial": _ratio(false_alarms, trials),
-        "false_alarms_per_trial_ci": interval(false_alarms, trials, confidence=confidence),
+        "success_rate": ratio(successes, trials),
+        "success_ci": wilson_ci(successes, trials, confidence=confidence),
+        "false_alarm_rate": ratio(false_alarms, successes) if successes else 0.0,
+        "false_alarm_ci": wilson_ci(false_alarms, successes, confidence=confidence),
+        "false_alarms_per_trial": ratio(false_alarms, trials),
+        "false_alarms_per_trial_ci": wilson_ci(false_alarms, trials, confidence=confidence),
     }
 
 
-def interval(successes: int, trials: int, *, confidence: float = 0.95) -> dict | None:
+def wilson_ci(successes: int, trials: int, *, confidence: float = 0.95) -> dict | None:
     """The Wilson interval of ``successes / trials`` as ``{"low", "high"}``; None if no trials."""
-    bounds = wilson_interval(successes, trials, confidence=confidence)
-    return None if bounds is None else {"low": bounds[0], "high": bounds[1]}
+    return low_high(wilson_interval(successes, trials, confidence=confidence))
 
 
 def per_instrument_table(rows: pd.DataFrame, *, confidence: float = 0.95) -> pd.DataFrame:
@@ -142,7 +141,3 @@ def _quantiles(values: pd.Series) -> dict:
         "p90": float(np.percentile(measured, 90)),
         "n": len(measured),
     }
-
-
-def _ratio(numerator: int, denominator: int) -> float | None:
-    return numerator / denominator if denominator else None

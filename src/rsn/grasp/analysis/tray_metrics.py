@@ -13,8 +13,11 @@ Per protocol, over its trays (``n`` trays of ``N`` instruments each):
 
 Every value carries a ``{low, high}`` percentile-bootstrap interval over trays (the tray is
 the resampling unit: attempts on one tray share its layout and history, so they are not
-independent; a pooled rate is recomputed on each resample of trays). The resampling is seeded
-(``rng(seed, "grasp", "tray", "bootstrap", protocol)``).
+independent; a pooled rate is recomputed on each resample of trays,
+:func:`rsn.stats.bootstrap_indices`). The resampling is seeded
+(``rng(seed, "grasp", "tray", "bootstrap", protocol)``). A rate without a denominator (the
+double-pick rate where nothing was cleared) is null, and its interval is taken over the
+resamples where it is defined.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from rsn.seeding import rng
+from rsn.stats import bootstrap_indices, percentile_interval, ratio
 
 CAUSES = ("no_plan", "no_contact", "weak_hold", "knocked_off", "lost_in_lift", "lost_in_transfer")
 COLUMNS = ("tray", "protocol", "attempt", "picked", "dropped_off_tray", "failure", "duration_s")
@@ -72,19 +76,14 @@ def tray_metrics(
         totals = {k: v.to_numpy() for k, v in _per_tray(log, instruments).items()}
         trays = len(totals["attempts"])
         stream = rng(seed, "grasp", "tray", "bootstrap", str(protocol))
-        draws = stream.integers(0, trays, size=(resamples, trays))
-        alpha = (1 - confidence) / 2
+        draws = bootstrap_indices(trays, resamples=resamples, rng=stream)
         metrics: dict[str, Any] = {"trays": trays}
         values = _values(totals, instruments)
         boot = [_values({k: v[d] for k, v in totals.items()}, instruments) for d in draws]
         for key, value in values.items():
-            samples = np.array([b[key] for b in boot], dtype=float)
+            samples = np.array([b[key] for b in boot], dtype=float)  # an undefined rate: NaN
             metrics[key] = _clean(value)
-            defined = np.isfinite(samples).any()
-            metrics[f"{key}_ci"] = {
-                "low": _clean(np.nanquantile(samples, alpha)) if defined else None,
-                "high": _clean(np.nanquantile(samples, 1 - alpha)) if defined else None,
-            }
+            metrics[f"{key}_ci"] = _defined_interval(samples, confidence=confidence)
         out[str(protocol)] = metrics
     return out
 
@@ -109,26 +108,31 @@ def _per_tray(log: pd.DataFrame, instruments: int) -> pd.DataFrame:
     return totals
 
 
-def _values(totals: dict[str, np.ndarray], instruments: int) -> dict[str, float]:
+def _values(totals: dict[str, np.ndarray], instruments: int) -> dict[str, float | None]:
     attempts = totals["attempts"].sum()
     values = {
         "cleared_fraction": float((totals["cleared"] / instruments).mean()),
-        "attempts_per_instrument": _ratio(attempts, totals["cleared"].sum()),
-        "double_pick_rate": _ratio(totals["doubles"].sum(), totals["successes"].sum()),
+        "attempts_per_instrument": ratio(attempts, totals["cleared"].sum()),
+        "double_pick_rate": ratio(totals["doubles"].sum(), totals["successes"].sum()),
         "dropped_off_tray": float(totals["dropped"].mean()),
         "trays_cleared": float((totals["cleared"] == instruments).mean()),
         "attempts_per_tray": float(totals["attempts"].mean()),
         "time_per_tray_s": float(totals["time"].mean()),
     }
     for cause in CAUSES:
-        values[f"failure_rate_{cause}"] = _ratio(totals[cause].sum(), attempts)
+        values[f"failure_rate_{cause}"] = ratio(totals[cause].sum(), attempts)
     return values
 
 
-def _ratio(numerator, denominator) -> float:
-    return float(numerator / denominator) if denominator > 0 else float("nan")
+def _defined_interval(samples: np.ndarray, *, confidence: float) -> dict[str, float | None]:
+    # A pooled rate is NaN on the resamples that drew no tray with its denominator: those are
+    # left out, and without any resample where it is defined the interval is null.
+    if not np.isfinite(samples).any():
+        return {"low": None, "high": None}
+    low, high = percentile_interval(samples[~np.isnan(samples)], confidence=confidence)
+    return {"low": _clean(low), "high": _clean(high)}
 
 
-def _clean(value: float) -> float | None:
+def _clean(value: float | None) -> float | None:
     # JSON has no NaN: an undefined rate (no denominator) is null.
-    return None if not np.isfinite(value) else round(float(value), 6)
+    return None if value is None or not np.isfinite(value) else round(float(value), 6)

@@ -441,6 +441,7 @@ stages:
       - src/rsn/grasp/sim/world.py
       - src/rsn/images.py
       - src/rsn/seeding.py
+      - src/rsn/stats.py
       - ${paths.params_check}
       - ${paths.raw}
     params:

@@ -1,5 +1,5 @@
 """The depth camera's cost: one view under the kinect image formation against the ideal one,
-and against a whole trial (the issue's ceiling: the camera model adds <= 10 % to a trial).
+and against a whole trial (the ceiling: the camera model adds <= 10 % to a trial).
 
 Baseline: one OLG trial of a settled powered-study scene (``run_scene``), in the same run.
 Run: ``python bench/bench_camera.py [--views 40]``.

@@ -1,6 +1,6 @@
 """Where the loops run: 2 Dask workers (a LocalCluster) against 2 loky workers.
 
-Two figures, each a ratio measured in one run (README "Running on a cluster"):
+Two figures, each a ratio measured in one run (``docs/cluster.md``):
 
 * **efficiency on the powered study**: ``grasp_simulate``'s ``run`` on the first
   ``--scenes`` scenes per type of the powered study (OLG and RG, the committed sigma_ref and

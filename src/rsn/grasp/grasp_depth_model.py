@@ -65,6 +65,7 @@ from rsn.grasp.sim.piles import Layout, Placement, build_world, make_layout
 from rsn.grasp.sim.world import rig_world
 from rsn.io import write_json
 from rsn.seeding import rng
+from rsn.stats import percentile_interval
 
 ISOLATED_CLASSES = ("scalpel", "retractor")
 PILE_TYPES = ("hemostat", "scissors", "babcock")
@@ -323,9 +324,7 @@ def _candidate_losses(candidates, subset, camera, settings, key, statistics, tar
 def _interval(values: np.ndarray, resamples: int, confidence: float, stream) -> list[float]:
     values = values[np.isfinite(values)]
     draws = stream.integers(0, len(values), (resamples, len(values)))
-    means = values[draws].mean(axis=1)
-    tail = (1 - confidence) / 2 * 100
-    return [float(np.percentile(means, tail)), float(np.percentile(means, 100 - tail))]
+    return list(percentile_interval(values[draws].mean(axis=1), confidence=confidence))
 
 
 def _patches(results, per_scene: int, stream) -> np.ndarray:

@@ -12,7 +12,7 @@ returned in input order, so where a unit runs never changes what the loop return
     ``distributed`` cluster, retried on another worker if its worker dies, with `jobs` tasks in
     flight. ``executor.address: local`` starts a ``LocalCluster`` of `jobs` single-threaded
     worker processes for the stage's lifetime; ``tcp://HOST:8786`` joins a scheduler started by
-    hand or by ``dask-jobqueue`` (README, "Running on a cluster"), whose workers must see the
+    hand or by ``dask-jobqueue`` (``docs/cluster.md``), whose workers must see the
     workspace at the same path and run the same code. The dashboard link is logged.
 
 Workers started here inherit the stage's environment, so numpy's pinned SIMD dispatch

@@ -1,11 +1,11 @@
 """The realism ablation: OLG and RG success with each change to the rig alone and together.
 
 Each arm is one run of stage ``grasp_simulate`` under its overrides (a Hydra run writes its
-trial table under its job folder; README, "The realism ablation"). Every arm sees the same
-powered-study scenes (the layouts and the hand-eye error are seeded by scene, not by the
-camera or the arm), so arms are compared pair by pair: per arm, RG against OLG (Newcombe's
-interval, exact one-sided McNemar), and each arm's OLG and RG against the first arm's on the
-same scenes (the change's effect, McNemar on whether the change lowers success).
+trial table under its job folder; ``docs/grasping.md``, "The realism ablation"). Every arm sees the
+same powered-study scenes (the layouts and the hand-eye error are seeded by scene, not by the camera
+or the arm), so arms are compared pair by pair: per arm, RG against OLG (Newcombe's interval, exact
+one-sided McNemar), and each arm's OLG and RG against the first arm's on the same scenes (the
+change's effect, McNemar on whether the change lowers success).
 
 Run ``python -m rsn.grasp.analysis.ablation NAME=TRIALS_CSV [NAME=TRIALS_CSV ...] --out TABLE.json``
 (the first arm is the reference); it prints a markdown table.

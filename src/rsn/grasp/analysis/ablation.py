@@ -21,7 +21,7 @@ import pandas as pd
 
 from rsn.grasp.analysis.comparison import paired_comparison
 
-PROTOCOLS = ("olg", "rg")
+ABLATED = ("olg", "rg")  # the protocols each arm of the ablation reports
 
 
 def ablation(arms: dict[str, pd.DataFrame], *, confidence: float = 0.95) -> dict:
@@ -45,14 +45,14 @@ def ablation(arms: dict[str, pd.DataFrame], *, confidence: float = 0.95) -> dict
         success = headline["success"]
         out[name] = {
             "n": headline["n_per_protocol"],
-            **{p: {"rate": success[p]["rate"], "ci": success[p]["ci"]} for p in PROTOCOLS},
+            **{p: {"rate": success[p]["rate"], "ci": success[p]["ci"]} for p in ABLATED},
             "rg_minus_olg": success["rg_minus_olg"],
             "rg_minus_olg_ci": success["rg_minus_olg_ci"],
             "mcnemar_p": headline["mcnemar_p"],
         }
         if name != first:
             out[name]["against_first"] = {
-                p: _against(powered[first], rows, p, confidence=confidence) for p in PROTOCOLS
+                p: _against(powered[first], rows, p, confidence=confidence) for p in ABLATED
             }
     return out
 
@@ -73,9 +73,9 @@ def _powered(name: str, table: pd.DataFrame) -> pd.DataFrame:
     missing = needed - set(table.columns)
     if missing:
         raise ValueError(f"arm {name!r}: the trial table has no {', '.join(sorted(missing))}")
-    rows = table[(table["study"] == "powered") & table["protocol"].isin(PROTOCOLS)].copy()
+    rows = table[(table["study"] == "powered") & table["protocol"].isin(ABLATED)].copy()
     if rows.empty:
-        raise ValueError(f"arm {name!r}: no powered-study trials of {', '.join(PROTOCOLS)}")
+        raise ValueError(f"arm {name!r}: no powered-study trials of {', '.join(ABLATED)}")
     rows["success"] = rows["n_picked"] >= 1
     rows["false_alarm"] = rows["n_picked"] >= 2
     rows["pose_class"] = rows["true_pose"]

@@ -36,7 +36,7 @@ from rsn.stats import (
     percentile_interval,
 )
 
-PROTOCOLS = ("rg", "olg")
+COMPARED = ("rg", "olg")  # the paper's comparison: RG first, so differences are RG - OLG
 
 
 def paired_comparison(
@@ -44,7 +44,7 @@ def paired_comparison(
     *,
     confidence: float = 0.95,
     light_instrument: str = "scalpel",
-    protocols: tuple[str, str] = PROTOCOLS,
+    protocols: tuple[str, str] = COMPARED,
 ) -> tuple[dict, dict]:
     """The headline comparison of RG and OLG on the paired scenes of `rows`, and its detail.
 
@@ -103,9 +103,9 @@ def per_type_p(rows: pd.DataFrame) -> float | None:
     """The paper's test on every trial of `rows` (paired or not): the one-tailed paired t-test
     of RG > OLG over the per-type success rates of the types both protocols picked."""
     rates = rows.groupby(["instrument", "protocol"])["success"].mean().unstack("protocol")
-    if not set(PROTOCOLS) <= set(rates.columns):
+    if not set(COMPARED) <= set(rates.columns):
         return None
-    rates = rates.dropna(subset=list(PROTOCOLS))
+    rates = rates.dropna(subset=list(COMPARED))
     return per_type_t_test(rates["rg"].to_numpy(float), rates["olg"].to_numpy(float))
 
 
@@ -124,14 +124,14 @@ def sensitivity_curve(rows: pd.DataFrame, *, confidence: float = 0.95) -> list[d
         rg: {count, rate, ci}, olg: {...}, rg_minus_olg, rg_minus_olg_ci, mcnemar_p}``.
     """
     curve = []
-    rows = rows[rows["protocol"].isin(PROTOCOLS)]
+    rows = rows[rows["protocol"].isin(COMPARED)]
     for angle, group in rows.groupby("added_angle_deg", sort=True):
-        pairs, _ = _pairs(group, PROTOCOLS)
+        pairs, _ = _pairs(group, COMPARED)
         curve.append(
             {
                 "added_angle_deg": float(angle),
                 "n_per_protocol": len(pairs),
-                **_paired_outcome(pairs, "success", PROTOCOLS, confidence=confidence),
+                **_paired_outcome(pairs, "success", COMPARED, confidence=confidence),
             }
         )
     return curve
@@ -167,16 +167,16 @@ def dose_response(
         when OLG's fitted curve does not fall (slope >= 0) or never reaches `target_rate`
         within four times the largest level. None without two levels.
     """
-    rows = rows[rows["protocol"].isin(PROTOCOLS)]
+    rows = rows[rows["protocol"].isin(COMPARED)]
     levels = sorted(rows["added_angle_deg"].unique()) if len(rows) else []
     if len(levels) < 2:
         return None
-    pairs = {angle: _pairs(group, PROTOCOLS)[0] for angle, group in rows.groupby("added_angle_deg")}
+    pairs = {angle: _pairs(group, COMPARED)[0] for angle, group in rows.groupby("added_angle_deg")}
     stream = rng(seed, "grasp", "dose-response")
 
     def fit_all(samples: dict) -> dict:
         out = {}
-        for protocol in PROTOCOLS:
+        for protocol in COMPARED:
             x = np.concatenate([np.full(len(p), a) for a, p in samples.items()])
             y = np.concatenate([p[f"success_{protocol}"].to_numpy(float) for p in samples.values()])
             out[protocol] = _logistic(x, y)
@@ -199,7 +199,7 @@ def dose_response(
     limit = 4 * max(levels)
     crossing = _crossing(point["olg"], target_rate, limit)
     result = {"levels": [float(a) for a in levels], "target_rate": target_rate}
-    for protocol in PROTOCOLS:
+    for protocol in COMPARED:
         a, b = point[protocol]
         result[protocol] = {
             "intercept": a,

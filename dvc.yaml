@@ -3,13 +3,15 @@
 stages:
   # First: every other stage depends on its token, so a bad parameter stops `dvc repro` here,
   # before DVC removes any stage's outputs. It hashes the whole params.yaml (a misspelt key
-  # anywhere reruns it) and conf/ (the schema's keys and types).
+  # anywhere reruns it) and conf/ (the schema's keys and types, and the report's tables, which
+  # it loads: they are files of conf/ outside params.yaml).
   check_params:
     cmd: python stages/check_params.py --params params.yaml
     deps:
       - stages/check_params.py
       - src/rsn/pipeline/check_params.py
       - src/rsn/pipeline/schema.py
+      - src/rsn/report/tables.py
       - conf
     params:
       - params.yaml:
@@ -725,6 +727,9 @@ stages:
       - ${paths.grasp_figures}/fig6_pose.png:
           cache: false
 
+  # The claims and the report's tables are data, not params: files of conf/ outside
+  # params.yaml (DVC parses params.yaml once per stage), listed here as deps; their ${...}
+  # resolve against the params listed (report.paper: the paper's numbers).
   claims:
     cmd: python stages/claims.py --params params.yaml
     deps:
@@ -732,14 +737,16 @@ stages:
       - stages/claims.py
       - src/rsn/report/claims.py
       - src/rsn/report/metrics.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.grasp_metrics}
       - ${paths.grasp_reports}/details.json
       - ${paths.grasp_pose}
       - ${paths.recognition_reports}/metrics.json
     params:
-      - report.claims
+      - report.paper
     outs:
       - ${paths.claims}:
           cache: false
@@ -755,7 +762,11 @@ stages:
       - src/rsn/report/metrics.py
       - src/rsn/report/provenance.py
       - src/rsn/report/render.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
+      - ${paths.report_experiments}
+      - ${paths.report_figures}
       - ${paths.claims}
       - ${paths.augment_reports}/segmentation.json
       - ${paths.augment_reports}/recognition.json

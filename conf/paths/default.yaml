@@ -49,6 +49,12 @@ grasp_tray_figures: ${.grasp_figures}
 recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition
 # report
+# The report's tables: data, not parameters, so files of conf/ outside the Hydra defaults list
+# (not in params.yaml); the stages that read them list them as deps (rsn.report.tables).
+conf: conf
+report_claims: ${.conf}/report/claims.yaml
+report_experiments: ${.conf}/report/experiments.yaml
+report_figures: ${.conf}/report/figures.yaml
 claims: ${.reports}/claims.json
 headline: ${.reports}/headline.json
 report_html: ${.reports}/index.html

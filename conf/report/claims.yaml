@@ -1,6 +1,10 @@
 # Every claim of the paper, written once: what it says, where, the paper's number(s), its kind and
 # where our evidence lies (dotted keys into a metrics file). Stage `claims` applies the rule of
 # each kind (rsn.report.verdicts) and writes paths.claims; the report and the README show it.
+# Data, not parameters: this file is not in the Hydra defaults list, so not in params.yaml;
+# stages `claims` and `report` list it as a dep (paths.report_claims) and resolve its ${...}
+# against the composed configuration (rsn.report.tables), so `report.paper.*` must be among
+# the params of a stage that reads it.
 claims_rule: >-
   A level is reproduced when the paper's number lies inside our 95% interval and the interval is
   no wider than the claim's tolerance, or when the whole interval is on the better side; not

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from omegaconf import OmegaConf
 from trace_factory import sensing_bench, study_trace
 
 from rsn.grasp import grasp_analyse
+from rsn.report import tables
 from rsn.report.claims import judge
 from rsn.report.metrics import lookup, read_metrics
 from rsn.stats import wilson_interval
@@ -153,9 +153,9 @@ def test_metrics_figures_and_claims(stage_config, compose_config, rig_output):
 
 
 def _verdicts(compose_config, metrics_path: str) -> dict[str, str]:
-    claims = OmegaConf.to_container(
-        compose_config(f"paths.grasp_metrics={metrics_path}").report.claims, resolve=True
-    )
+    claims = tables.load(compose_config(f"paths.grasp_metrics={metrics_path}"), "report_claims")[
+        "claims"
+    ]
     grasp = [c for c in claims if c.get("metrics") == metrics_path]
     read = lambda path, key: lookup(read_metrics(path), key)  # noqa: E731
     return {c["id"]: judge(c, read)["verdict"] for c in grasp}

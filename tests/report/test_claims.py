@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 import yaml
-from omegaconf import OmegaConf
 
 from rsn.pipeline.config import CONF_DIR
+from rsn.report import tables
 from rsn.report.claims import KINDS, diagnosis_values, run
 from rsn.report.metrics import lookup, read_metrics
 from rsn.report.verdicts import NOT_REPRODUCED, REPRODUCED
@@ -19,7 +19,16 @@ LESS = {"<", "<="}
 
 
 def _claims(cfg) -> list[dict]:
-    return OmegaConf.to_container(cfg.report.claims, resolve=True)
+    return tables.load(cfg, "report_claims")["claims"]
+
+
+def _use(cfg, claims: list[dict]) -> None:
+    """Point ``paths.report_claims`` at a copy of the claims table holding `claims`."""
+    rule = tables.load(cfg, "report_claims")["claims_rule"]
+    path = Path(cfg.paths.reports) / "claims_table.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump({"claims_rule": rule, "claims": claims}, sort_keys=False))
+    cfg.paths.report_claims = str(path)
 
 
 def _set(tree: dict, key: str, value) -> None:
@@ -78,7 +87,7 @@ def cfg(compose_config, tmp_path: Path):
 
 def test_every_claim_is_well_formed_and_its_metrics_file_a_dep_of_the_stage(cfg) -> None:
     stage = yaml.safe_load((CONF_DIR.parent / "dvc.yaml").read_text())["stages"]["claims"]
-    assert "report.claims" in stage["params"]
+    assert "${paths.report_claims}" in stage["deps"] and "report.paper" in stage["params"]
     claims = _claims(cfg)
     assert len({claim["id"] for claim in claims}) == len(claims)
     for claim in claims:
@@ -137,7 +146,7 @@ def test_a_headline_on_a_mechanism_is_refused(cfg) -> None:
     mechanism = next(claim for claim in claims if claim["kind"] == "mechanism")
     mechanism["headline"] = "contact"
     _write(_evidence(claims, holds=True))
-    cfg.report.claims = claims
+    _use(cfg, claims)
     with pytest.raises(ValueError, match="no single number for headline 'contact'"):
         run(cfg)
 
@@ -154,7 +163,7 @@ def test_a_diagnosis_is_filled_from_the_metrics_and_only_when_the_claim_fails(cf
         "text": "ours is {ours:.2f} on {n} samples",
         "values": {"ours": level["ours"], "n": {"metrics": level["metrics"], "key": level["n"]}},
     }
-    cfg.report.claims = claims
+    _use(cfg, claims)
 
     _write(_evidence(claims, holds=False))
     run(cfg)
@@ -202,7 +211,7 @@ def test_a_diagnosis_that_does_not_fit_its_values_is_named(cfg) -> None:
     claims = _claims(cfg)
     level = next(claim for claim in claims if claim["kind"] == "level")
     level["diagnosis"] = {"text": "ours is {missing}", "values": {"ours": level["ours"]}}
-    cfg.report.claims = claims
+    _use(cfg, claims)
     _write(_evidence(claims, holds=False))
     with pytest.raises(ValueError, match=f"claim '{level['id']}': diagnosis text does not fit"):
         run(cfg)

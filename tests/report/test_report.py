@@ -8,7 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
+from rsn.report import tables
 from rsn.report.metrics import lookup
 from rsn.report.provenance import stage_table
 from rsn.report.render import format_number
@@ -46,24 +48,32 @@ def cfg(compose_config, tmp_path: Path):
 def _write_metrics(cfg, generator: np.random.Generator) -> dict[str, float]:
     """Give every key the report reads a random value; return label -> value."""
     expected = {}
-    for experiment in cfg.report.experiments:
+    for experiment in tables.load(cfg, "report_experiments")["experiments"]:
         tree: dict = {}
-        for row in experiment.rows:
-            for key in (row.key, row.get("spread")):
+        for row in experiment["rows"]:
+            for key in (row["key"], row.get("spread")):
                 if key:
                     node = tree
                     *parents, leaf = key.split(".")
                     for part in parents:
                         node = node.setdefault(part, {})
                     node[leaf] = float(generator.uniform(0.01, 0.99))
-            expected[row.label] = lookup(tree, row.key)
-        Path(experiment.metrics).parent.mkdir(parents=True, exist_ok=True)
-        Path(experiment.metrics).write_text(json.dumps(tree))
+            expected[row["label"]] = lookup(tree, row["key"])
+        Path(experiment["metrics"]).parent.mkdir(parents=True, exist_ok=True)
+        Path(experiment["metrics"]).write_text(json.dumps(tree))
     return expected
 
 
+def _figures(cfg, figures: list[dict]) -> None:
+    """Point ``paths.report_figures`` at a figure list holding `figures`."""
+    path = Path(cfg.paths.reports) / "figures_table.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(yaml.safe_dump({"figures": figures}))
+    cfg.paths.report_figures = str(path)
+
+
 def test_every_reported_number_is_the_metrics_files_number(cfg, tmp_path: Path) -> None:
-    cfg.report.figures = []
+    _figures(cfg, [])
     expected = _write_metrics(cfg, np.random.default_rng(3))
     run(cfg)
     markdown = Path(cfg.paths.report_md).read_text()
@@ -77,7 +87,7 @@ def test_every_reported_number_is_the_metrics_files_number(cfg, tmp_path: Path) 
 
 
 def test_the_claims_table_comes_first(cfg, tmp_path: Path) -> None:
-    cfg.report.figures = []
+    _figures(cfg, [])
     _write_metrics(cfg, np.random.default_rng(5))
     run(cfg)
     markdown = Path(cfg.paths.report_md).read_text()
@@ -92,7 +102,7 @@ def test_the_claims_table_comes_first(cfg, tmp_path: Path) -> None:
 def test_a_failed_claims_diagnosis_follows_the_claims_table(cfg, tmp_path: Path) -> None:
     failed = {**CLAIM, "verdict": "not reproduced", "diagnosis": "the folds are too small <3"}
     Path(cfg.paths.claims).write_text(json.dumps({"claims": [failed]}))
-    cfg.report.figures = []
+    _figures(cfg, [])
     _write_metrics(cfg, np.random.default_rng(5))
     run(cfg)
     markdown = Path(cfg.paths.report_md).read_text()
@@ -109,9 +119,7 @@ def test_figures_are_embedded_and_a_missing_one_is_an_error(cfg, tmp_path: Path)
     _write_metrics(cfg, np.random.default_rng(4))
     png = tmp_path / "f.png"
     png.write_bytes(b"\x89PNG\r\n\x1a\n fake")
-    cfg.report.figures = [
-        {"number": 4, "title": "t", "caption": "c", "config": "x", "path": str(png)}
-    ]
+    _figures(cfg, [{"number": 4, "title": "t", "caption": "c", "config": "x", "path": str(png)}])
     run(cfg)
     assert "data:image/png;base64," in Path(cfg.paths.report_html).read_text()
     assert "![Figure 4](../f.png)" in Path(cfg.paths.report_md).read_text()

@@ -4,7 +4,9 @@
 Every other stage depends on this stage's output, so ``dvc repro`` runs it first and stops at a
 bad parameter before DVC has removed any other stage's outputs. It tracks the whole
 ``params.yaml`` (a misspelt key added anywhere reruns it) and ``conf/`` (the schema's
-defaults).
+defaults). It also loads the report's tables, the files of ``conf/`` that are not in
+``params.yaml`` (:data:`rsn.report.tables.TABLES`): each must exist, parse and resolve against the
+configuration, else one line names the file.
 
 A queued DVC experiment (``dvc exp run --queue -S key=value``) has its ``params.yaml``
 recomposed from ``conf/`` with only its ``-S`` overrides, so a workspace on the smoke profile
@@ -26,6 +28,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from rsn.io import write_json
 from rsn.pipeline import schema
+from rsn.report import tables
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -34,10 +37,12 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     Raises
     ------
     ValueError
-        One line naming the first bad key, its value and what is allowed, or the profile a
-        queued experiment lost.
+        One line naming the first bad key, its value and what is allowed, the report's table
+        that is missing or broken, or the profile a queued experiment lost.
     """
-    schema.check(OmegaConf.to_container(cfg, resolve=True))
+    resolved = OmegaConf.to_container(cfg, resolve=True)
+    schema.check(resolved)
+    tables.load(resolved, *tables.TABLES)
     root = os.environ.get("DVC_ROOT")
     if root and Path(root).resolve() != Path.cwd().resolve():
         check_queued_profile(cfg.profile.name, Path(root) / "params.yaml")

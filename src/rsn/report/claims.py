@@ -1,10 +1,11 @@
 """DVC stage ``claims``: a verdict on every claim of the paper, from the metrics files.
 
-Each claim is written once in ``conf/report/claims.yaml`` (``report.claims``): what the paper
-says, its section, the paper's number(s), its kind (level, ordering, mechanism; see
-:mod:`rsn.report.verdicts` for the rule of each) and where our evidence sits in a metrics file
-(dotted keys). The stage looks the evidence up, applies the rule and writes
-``paths.claims``::
+Each claim is written once in ``conf/report/claims.yaml`` (``paths.report_claims``, a dep of the
+stage and not a param, read by :mod:`rsn.report.tables`; its ``${report.paper.*}`` resolve
+against the stage's params): what the paper says, its section, the paper's number(s), its kind
+(level, ordering, mechanism; see :mod:`rsn.report.verdicts` for the rule of each) and where our
+evidence sits in a metrics file (dotted keys). The stage looks the evidence up, applies the rule
+and writes ``paths.claims``::
 
     {"claims": [{"id", "claim", "section", "kind", "paper", "ours", "interval", "n", "test",
                  "p", "verdict", "reason", "samples_to_decide", "diagnosis"}, ...],
@@ -30,9 +31,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from rsn.io import write_json
+from rsn.report import tables
 from rsn.report.metrics import lookup, number, read_metrics
 from rsn.report.verdicts import (
     INCONCLUSIVE,
@@ -49,12 +51,12 @@ KINDS = ("level", "ordering", "mechanism")
 
 
 def judge(claim: Mapping[str, Any], read: Any) -> dict[str, Any]:
-    """The verdict on one `claim` (a ``report.claims`` entry), its evidence looked up by `read`.
+    """The verdict on one `claim` (an entry of the claims table), its evidence looked up by `read`.
 
     Parameters
     ----------
     claim : mapping
-        One entry of ``conf/report/claims.yaml``.
+        One entry of ``claims`` in ``conf/report/claims.yaml``, resolved.
     read : callable
         ``read(path, key)`` gives the value at dotted `key` of the metrics file `path`, or None.
 
@@ -188,8 +190,8 @@ class _Metrics:
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
-    """Judge every claim of ``report.claims`` and write ``paths.claims``."""
-    claims = OmegaConf.to_container(cfg.report.claims, resolve=True)
+    """Judge every claim of ``paths.report_claims`` and write ``paths.claims``."""
+    claims = tables.load(cfg, "report_claims")["claims"]
     ids = [claim["id"] for claim in claims]
     duplicated = sorted({i for i in ids if ids.count(i) > 1})
     if duplicated:

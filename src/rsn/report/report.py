@@ -2,10 +2,11 @@
 in Markdown and HTML.
 
 Every number in the report is read from the metrics files that ``dvc metrics show`` reads (the
-paths are in ``conf/report/``) and the verdicts from ``paths.claims`` (stage ``claims``), so the
-report, DVC and MLflow cannot disagree. The run's provenance comes from git (the commit of the
-code: the pipeline's own outputs do not make it dirty), ``dvc.lock`` (stage hashes) and the
-MLflow store (run ids and the wall time of each stage).
+paths are in the report's tables, ``conf/report/experiments.yaml`` and ``figures.yaml``, deps of
+the stage read by :mod:`rsn.report.tables`) and the verdicts from ``paths.claims`` (stage
+``claims``), so the report, DVC and MLflow cannot disagree. The run's provenance comes from git
+(the commit of the code: the pipeline's own outputs do not make it dirty), ``dvc.lock`` (stage
+hashes) and the MLflow store (run ids and the wall time of each stage).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from rsn.io import write_text
+from rsn.report import tables as report_tables
 from rsn.report.metrics import lookup, number, read_metrics
 from rsn.report.provenance import pipeline_outputs, source_commit, stage_table
 from rsn.report.render import (
@@ -65,7 +67,7 @@ def _ours(row: Row) -> str:
     return f"{text} ± {format_number(row.spread)}" if row.spread is not None else text
 
 
-def _document(cfg: DictConfig, claims, tables, figures, stages) -> list[tuple]:
+def _document(cfg: DictConfig, rule: str, claims, tables, figures, stages) -> list[tuple]:
     """The report as renderer-neutral blocks (:mod:`rsn.report.render`)."""
     commit = source_commit(pipeline_outputs("dvc.yaml", cfg.paths))
     counts = ", ".join(f"{sum(c['verdict'] == v for c in claims)} {v}" for v in VERDICTS)
@@ -78,7 +80,7 @@ def _document(cfg: DictConfig, claims, tables, figures, stages) -> list[tuple]:
             "difference = ours − paper.",
         ),
         ("h2", "The paper's claims"),
-        ("p", f"{len(claims)} claims: {counts}. {cfg.report.claims_rule}"),
+        ("p", f"{len(claims)} claims: {counts}. {rule}"),
         ("table", *claims_table(claims)),
     ]
     diagnoses = claims_diagnoses(claims)
@@ -127,13 +129,14 @@ def _config_yaml(cfg: DictConfig, experiment) -> str:
 def run(cfg: DictConfig) -> dict[str, Any]:
     """Write ``paths.report_md`` and ``paths.report_html`` from the metrics files and figures."""
     claims = read_metrics(cfg.paths.claims)["claims"]
-    tables = [(experiment, compare(experiment)) for experiment in cfg.report.experiments]
-    figures = [dict(figure) for figure in cfg.report.figures]
+    table = report_tables.load(cfg, "report_claims", "report_experiments", "report_figures")
+    tables = [(experiment, compare(experiment)) for experiment in table["experiments"]]
+    figures = [dict(figure) for figure in table["figures"]]
     missing = [figure["path"] for figure in figures if not Path(figure["path"]).is_file()]
     if missing:
         raise ValueError(f"figures missing (run their stages first): {', '.join(missing)}")
     stages = stage_table("dvc.yaml", cfg.tracking)
-    blocks = _document(cfg, claims, tables, figures, stages)
+    blocks = _document(cfg, table["claims_rule"], claims, tables, figures, stages)
     write_text(cfg.paths.report_md, to_markdown(blocks, base=Path(cfg.paths.report_md).parent))
     write_text(cfg.paths.report_html, to_html(blocks))
     compared = {row.label: row.ours for _, rows in tables for row in rows if row.ours is not None}

@@ -735,7 +735,9 @@ stages:
     deps:
       - ${paths.params_check}
       - stages/claims.py
+      - src/rsn/figures.py
       - src/rsn/report/claims.py
+      - src/rsn/report/claims_figure.py
       - src/rsn/report/metrics.py
       - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
@@ -751,6 +753,8 @@ stages:
       - ${paths.claims}:
           cache: false
       - ${paths.headline}:
+          cache: false
+      - ${paths.claims_figure}:
           cache: false
 
   report:
@@ -768,6 +772,7 @@ stages:
       - ${paths.report_experiments}
       - ${paths.report_figures}
       - ${paths.claims}
+      - ${paths.claims_figure}
       - ${paths.augment_reports}/segmentation.json
       - ${paths.augment_reports}/recognition.json
       - ${paths.segmentation_reports}/metrics.json
@@ -822,6 +827,7 @@ plots:
       x: predicted
       y:
         reports/recognition/confusion.csv: actual
+  - ${paths.claims_figure}
   - ${paths.grasp_figures}/fig6_pose.png
   - ${paths.grasp_figures}/fig8_trace.png
   - ${paths.grasp_figures}/fig13_success.png

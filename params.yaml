@@ -42,6 +42,7 @@ paths:
   report_figures: conf/report/figures.yaml
   claims: reports/claims.json
   headline: reports/headline.json
+  claims_figure: reports/figures/claims.png
   report_html: reports/index.html
   report_md: reports/REPORT.md
 dataset:

@@ -57,5 +57,7 @@ report_experiments: ${.conf}/report/experiments.yaml
 report_figures: ${.conf}/report/figures.yaml
 claims: ${.reports}/claims.json
 headline: ${.reports}/headline.json
+# every level claim, ours against the paper's number (stage claims; atop the report)
+claims_figure: ${.reports}/figures/claims.png
 report_html: ${.reports}/index.html
 report_md: ${.reports}/REPORT.md

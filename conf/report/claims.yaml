@@ -14,6 +14,7 @@ claims_rule: >-
   5%) in the paper's direction, not reproduced when the interval of the difference excludes every
   difference of at least the claim's margin, inconclusive otherwise. A mechanism is reproduced
   when every measurement that shows it passes its check.
+# A level claim's `short` name labels its row of the claims figure (paths.claims_figure).
 # A claim with a `headline` name also writes its `ours` under that name into paths.headline,
 # the one file of dvc.yaml's `metrics:` (with the verdict counts): a few short keys, so that
 # `dvc metrics show` and `dvc exp show --md` fit a terminal. Intervals and the rest stay in
@@ -21,6 +22,7 @@ claims_rule: >-
 claims:
   # --- "Instrument Pack Segmentation Experiment", Figure 11 ------------------------------------
   - id: segmentation_level
+    short: "proposed: max F1"
     headline: seg_max_f1
     claim: "The proposed segmentation reaches max F1 0.90"
     section: Instrument Pack Segmentation Experiment (Figure 11)
@@ -82,6 +84,7 @@ claims:
     margin: 0.02
     test: paired bootstrap over originals, one-sided
   - id: grabcut_level
+    short: "grabCut: max F1"
     headline: grabcut_max_f1
     claim: "grabCut reaches max F1 0.84"
     section: Instrument Pack Segmentation Experiment (Figure 11)
@@ -95,6 +98,7 @@ claims:
     tolerance: 0.03
     test: bootstrap over originals, 95%
   - id: snake_level
+    short: "snake: max F1"
     claim: "The snake reaches max F1 0.71"
     section: Instrument Pack Segmentation Experiment (Figure 11)
     kind: level
@@ -108,6 +112,7 @@ claims:
     test: bootstrap over originals, 95%
   # --- "Reactive Grasping Experiment", Figure 13 ---------------------------------------------
   - id: rg_success_level
+    short: "RG: pick success"
     headline: rg_success
     claim: "Reactive grasping picks with success rate 0.92"
     section: Reactive Grasping Experiment (Figure 13)
@@ -134,6 +139,7 @@ claims:
         standing: powered.misalignment_deg.rg.per_pose.standing.median
         flat: powered.misalignment_deg.rg.per_pose.flat.median
   - id: olg_success_level
+    short: "OLG: pick success"
     headline: olg_success
     claim: "Open-loop grasping picks with success rate 0.64"
     section: Reactive Grasping Experiment (Figure 13)
@@ -226,6 +232,7 @@ claims:
         olg: powered.false_alarms.olg.per_trial
         total: powered.false_alarms.total
   - id: rg_false_alarm_level
+    short: "RG: false alarms per success"
     headline: rg_false_alarms
     claim: "6 of RG's 46 successful picks lift several instruments (13%)"
     section: Reactive Grasping Experiment
@@ -250,6 +257,7 @@ claims:
         scalpel_rate: powered_protocols.rg.per_instrument.scalpel.false_alarm_rate
         hemostat_rate: powered_protocols.rg.per_instrument.hemostat.false_alarm_rate
   - id: scalpel_false_alarms
+    short: "scalpel's share of false alarms"
     claim: "62% of all false alarms occur when picking the scalpel"
     section: Reactive Grasping Experiment
     kind: level
@@ -290,6 +298,7 @@ claims:
         plate_error: {metrics: "${paths.grasp_reports}/details.json", key: sensing_per_surface.plate.tilt_error_median_deg}
   # --- "Instrument Recognition Experiment", Figure 14 ----------------------------------------
   - id: recognition_level
+    short: "ROI-HOG + RBF SVM: accuracy"
     headline: rec_accuracy
     claim: "ROI-HOG with an RBF SVM recognises the instruments with accuracy 0.948"
     section: Instrument Recognition Experiment (Figure 14)

@@ -78,3 +78,10 @@ figures:
     caption: "Instruments left on the tray after each attempt: the mean over trays per protocol, with the band from the 10th to the 90th percentile of trays."
     config: grasp.tray
     path: ${paths.grasp_tray_figures}/tray_remaining.png
+# The claims figure, atop the report (written by stage claims: rsn.report.claims_figure).
+claims_figure:
+  number: "C"
+  title: The paper's level claims
+  caption: "Every claim of the paper that states a level (a rate, a max F1, an accuracy), one row each: the paper's number (open diamond) and ours with its 95% interval, coloured by the claim's verdict (green reproduced, red not reproduced, amber inconclusive). The orderings and mechanisms are in the table below."
+  config: report.paper
+  path: ${paths.claims_figure}

@@ -93,7 +93,7 @@ def test_every_claim_is_well_formed_and_its_metrics_file_a_dep_of_the_stage(cfg)
     for claim in claims:
         assert claim["kind"] in KINDS, claim["id"]
         assert claim["claim"] and claim["section"] and claim["test"], claim["id"]
-        needed = {"level": ("paper", "ours", "interval", "better", "tolerance"),
+        needed = {"level": ("paper", "ours", "interval", "better", "tolerance", "short"),
                   "ordering": ("paper", "ours", "interval", "margin"),
                   "mechanism": ("checks",)}[claim["kind"]]  # fmt: skip
         assert all(claim.get(key) is not None for key in needed), claim["id"]
@@ -116,6 +116,7 @@ def test_every_verdict_follows_from_the_metrics_and_changes_with_them(cfg) -> No
     assert set(result["verdicts"].values()) == {REPRODUCED}, result["verdicts"]
     assert result["counts"][REPRODUCED] == len(claims)
     assert [row["id"] for row in result["claims"]] == [claim["id"] for claim in claims]
+    assert Path(cfg.paths.claims_figure).read_bytes().startswith(b"\x89PNG\r\n\x1a\n")
 
     # Every interval now excludes the paper's value on the worse side (levels), every ordering
     # is tied within its margin, every mechanism check fails: every verdict must turn.

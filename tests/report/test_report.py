@@ -42,6 +42,8 @@ def cfg(compose_config, tmp_path: Path):
     )
     Path(cfg.paths.claims).parent.mkdir(parents=True, exist_ok=True)
     Path(cfg.paths.claims).write_text(json.dumps({"claims": [CLAIM]}))
+    Path(cfg.paths.claims_figure).parent.mkdir(parents=True, exist_ok=True)
+    Path(cfg.paths.claims_figure).write_bytes(b"\x89PNG\r\n\x1a\n claims")
     return cfg
 
 
@@ -66,9 +68,10 @@ def _write_metrics(cfg, generator: np.random.Generator) -> dict[str, float]:
 
 def _figures(cfg, figures: list[dict]) -> None:
     """Point ``paths.report_figures`` at a figure list holding `figures`."""
+    claims_figure = tables.load(cfg, "report_figures")["claims_figure"]
     path = Path(cfg.paths.reports) / "figures_table.yaml"
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(yaml.safe_dump({"figures": figures}))
+    path.write_text(yaml.safe_dump({"figures": figures, "claims_figure": claims_figure}))
     cfg.paths.report_figures = str(path)
 
 
@@ -97,6 +100,21 @@ def test_the_claims_table_comes_first(cfg, tmp_path: Path) -> None:
     assert (
         "<td class='verdict reproduced'>reproduced</td>" in Path(cfg.paths.report_html).read_text()
     )
+
+
+def test_the_claims_figure_comes_first_and_a_missing_one_is_an_error(cfg) -> None:
+    _figures(cfg, [])
+    _write_metrics(cfg, np.random.default_rng(6))
+    run(cfg)
+    markdown = Path(cfg.paths.report_md).read_text()
+    page = Path(cfg.paths.report_html).read_text()
+    assert markdown.index("![Figure C](figures/claims.png)") < markdown.index("## The paper's")
+    assert markdown.index("# Finding a Needle") < markdown.index("### Figure C: ")
+    image = "<img alt='Figure C' src='data:image/png;base64,"
+    assert page.index("<h1>") < page.index(image) < page.index("<h2>")
+    Path(cfg.paths.claims_figure).unlink()
+    with pytest.raises(ValueError, match=r"figures missing .*claims\.png"):
+        run(cfg)
 
 
 def test_a_failed_claims_diagnosis_follows_the_claims_table(cfg, tmp_path: Path) -> None:

@@ -38,6 +38,7 @@ def test_the_tables_resolve_against_the_composed_config(compose_config) -> None:
     assert level["paper"] == cfg.report.paper.grasping.success_rate.olg
     assert level["metrics"] == "/elsewhere/grasp/metrics.json"
     assert all(figure["path"].startswith("/elsewhere/") for figure in loaded["figures"])
+    assert loaded["claims_figure"]["path"] == "/elsewhere/figures/claims.png"
 
 
 def test_an_interpolation_into_an_unlisted_key_names_the_file(compose_config) -> None:
@@ -53,9 +54,9 @@ def test_an_interpolation_into_an_unlisted_key_names_the_file(compose_config) ->
         (None, "no such file"),
         ("figures: [unclosed\n", "does not parse as YAML"),
         ("- a list\n", "must be a YAML mapping"),
-        ("figure: []\n", r"holds \['figure'\]; paths.report_figures must hold \['figures'\]"),
-        ("figures: {a: 1}\n", "figures must be a list"),
-        ("figures:\n  - {path: '${paths.nowhere}'}\n", "nowhere"),
+        ("figure: []\n", r"holds \['figure'\]; .* must hold \['claims_figure', 'figures'\]"),
+        ("claims_figure: {}\nfigures: {a: 1}\n", "figures must be a list"),
+        ("claims_figure: {}\nfigures:\n  - {path: '${paths.nowhere}'}\n", "nowhere"),
     ],
 )
 def test_a_missing_or_broken_table_is_one_line_naming_it(

@@ -23,7 +23,9 @@ that has a ``headline`` name, under that name, and the verdict counts::
     {"seg_max_f1": 0.867, ..., "reproduced": k, "not_reproduced": k, "inconclusive": k}
 
 A few short keys (nine today), so that ``dvc metrics show`` and ``dvc exp show --md`` fit a
-terminal; ``dvc metrics show reports/claims.json`` (or any metrics file) shows the detail.
+terminal; ``dvc metrics show reports/claims.json`` (or any metrics file) shows the detail. Last
+``paths.claims_figure``: every level claim, ours with its interval against the paper's number
+(:mod:`rsn.report.claims_figure`), atop the report.
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from typing import Any
 from omegaconf import DictConfig
 
 from rsn.io import write_json
-from rsn.report import tables
+from rsn.report import claims_figure, tables
 from rsn.report.metrics import lookup, number, read_metrics
 from rsn.report.verdicts import (
     INCONCLUSIVE,
@@ -190,7 +192,8 @@ class _Metrics:
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
-    """Judge every claim of ``paths.report_claims`` and write ``paths.claims``."""
+    """Judge every claim of ``paths.report_claims``; write ``paths.claims``, ``paths.headline``
+    and ``paths.claims_figure``."""
     claims = tables.load(cfg, "report_claims")["claims"]
     ids = [claim["id"] for claim in claims]
     duplicated = sorted({i for i in ids if ids.count(i) > 1})
@@ -204,9 +207,10 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         {"claims": rows, "verdicts": {row["id"]: row["verdict"] for row in rows}, "counts": counts},
     )
     write_json(cfg.paths.headline, headline(claims, rows, counts))
+    claims_figure.write(cfg.paths.claims_figure, rows, claims)
     return {
         "metrics": {"claims": len(rows), **counts},
-        "artifacts": [cfg.paths.claims, cfg.paths.headline],
+        "artifacts": [cfg.paths.claims, cfg.paths.headline, cfg.paths.claims_figure],
     }
 
 

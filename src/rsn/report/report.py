@@ -4,9 +4,11 @@ in Markdown and HTML.
 Every number in the report is read from the metrics files that ``dvc metrics show`` reads (the
 paths are in the report's tables, ``conf/report/experiments.yaml`` and ``figures.yaml``, deps of
 the stage read by :mod:`rsn.report.tables`) and the verdicts from ``paths.claims`` (stage
-``claims``), so the report, DVC and MLflow cannot disagree. The run's provenance comes from git
-(the commit of the code: the pipeline's own outputs do not make it dirty), ``dvc.lock`` (stage
-hashes) and the MLflow store (run ids and the wall time of each stage).
+``claims``), so the report, DVC and MLflow cannot disagree. The claims figure
+(``paths.claims_figure``, also stage ``claims``) comes first, under the title. The run's
+provenance comes from git (the commit of the code: the pipeline's own outputs do not make it
+dirty), ``dvc.lock`` (stage hashes) and the MLflow store (run ids and the wall time of each
+stage).
 """
 
 from __future__ import annotations
@@ -67,12 +69,16 @@ def _ours(row: Row) -> str:
     return f"{text} ± {format_number(row.spread)}" if row.spread is not None else text
 
 
-def _document(cfg: DictConfig, rule: str, claims, tables, figures, stages) -> list[tuple]:
-    """The report as renderer-neutral blocks (:mod:`rsn.report.render`)."""
+def _document(
+    cfg: DictConfig, rule: str, claims, tables, figures, stages, claims_figure
+) -> list[tuple]:
+    """The report as renderer-neutral blocks (:mod:`rsn.report.render`): the claims figure
+    first, under the title."""
     commit = source_commit(pipeline_outputs("dvc.yaml", cfg.paths))
     counts = ", ".join(f"{sum(c['verdict'] == v for c in claims)} {v}" for v in VERDICTS)
     blocks: list[tuple] = [
         ("h1", cfg.report.title),
+        ("figure", claims_figure),
         (
             "p",
             f"Profile {cfg.profile.name}, code at git commit {commit}. Ours is the mean ± its "
@@ -132,11 +138,14 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     table = report_tables.load(cfg, "report_claims", "report_experiments", "report_figures")
     tables = [(experiment, compare(experiment)) for experiment in table["experiments"]]
     figures = [dict(figure) for figure in table["figures"]]
-    missing = [figure["path"] for figure in figures if not Path(figure["path"]).is_file()]
+    claims_figure = dict(table["claims_figure"])
+    missing = [
+        figure["path"] for figure in [claims_figure, *figures] if not Path(figure["path"]).is_file()
+    ]
     if missing:
         raise ValueError(f"figures missing (run their stages first): {', '.join(missing)}")
     stages = stage_table("dvc.yaml", cfg.tracking)
-    blocks = _document(cfg, table["claims_rule"], claims, tables, figures, stages)
+    blocks = _document(cfg, table["claims_rule"], claims, tables, figures, stages, claims_figure)
     write_text(cfg.paths.report_md, to_markdown(blocks, base=Path(cfg.paths.report_md).parent))
     write_text(cfg.paths.report_html, to_html(blocks))
     compared = {row.label: row.ours for _, rows in tables for row in rows if row.ours is not None}

@@ -1,13 +1,14 @@
 """The report's tables: data in ``conf/`` that is not in ``params.yaml``.
 
 The claims (``conf/report/claims.yaml``), the report's experiment tables
-(``conf/report/experiments.yaml``) and its figure list (``conf/report/figures.yaml``) are texts and
-tables, not parameters: they are not in the Hydra defaults list, so ``params.yaml`` (which DVC
-parses once per stage) does not hold them. A stage that reads one lists it as a dep in
-``dvc.yaml`` (``${paths.report_claims}`` ...) and reads it with :func:`load`, which resolves its
-``${...}`` (``${paths.segmentation_reports}``, ``${report.paper.grasping.success_rate.olg}``)
-against the stage's configuration, as if the file were merged under ``report``: an
-interpolation into a key that the stage does not list fails, as reading that key would.
+(``conf/report/experiments.yaml``) and its figure list with the claims figure's caption
+(``conf/report/figures.yaml``) are texts and tables, not parameters: they are not in the Hydra
+defaults list, so ``params.yaml`` (which DVC parses once per stage) does not hold them. A stage
+that reads one lists it as a dep in ``dvc.yaml`` (``${paths.report_claims}`` ...) and reads it
+with :func:`load`, which resolves its ``${...}`` (``${paths.segmentation_reports}``,
+``${report.paper.grasping.success_rate.olg}``) against the stage's configuration, as if the file
+were merged under ``report``: an interpolation into a key that the stage does not list fails, as
+reading that key would.
 
 :data:`TABLES` says which ``paths`` key names each file and which top-level keys it holds;
 stage ``check_params`` loads every one of them first, so a missing or broken file stops
@@ -27,7 +28,7 @@ from omegaconf.errors import OmegaConfBaseException
 TABLES: dict[str, dict[str, type]] = {
     "report_claims": {"claims_rule": str, "claims": list},
     "report_experiments": {"experiments": list},
-    "report_figures": {"figures": list},
+    "report_figures": {"figures": list, "claims_figure": dict},
 }
 
 

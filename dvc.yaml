@@ -3,13 +3,15 @@
 stages:
   # First: every other stage depends on its token, so a bad parameter stops `dvc repro` here,
   # before DVC removes any stage's outputs. It hashes the whole params.yaml (a misspelt key
-  # anywhere reruns it) and conf/ (the schema's keys and types).
+  # anywhere reruns it) and conf/ (the schema's keys and types, and the report's tables, which
+  # it loads: they are files of conf/ outside params.yaml).
   check_params:
     cmd: python stages/check_params.py --params params.yaml
     deps:
       - stages/check_params.py
       - src/rsn/pipeline/check_params.py
       - src/rsn/pipeline/schema.py
+      - src/rsn/report/tables.py
       - conf
     params:
       - params.yaml:
@@ -733,25 +735,34 @@ stages:
       - ${paths.grasp_figures}/fig6_pose.png:
           cache: false
 
+  # The claims and the report's tables are data, not params: files of conf/ outside
+  # params.yaml (DVC parses params.yaml once per stage), listed here as deps; their ${...}
+  # resolve against the params listed (report.paper: the paper's numbers).
   claims:
     cmd: python stages/claims.py --params params.yaml
     deps:
       - ${paths.params_check}
       - stages/claims.py
+      - src/rsn/figures.py
       - src/rsn/report/claims.py
+      - src/rsn/report/claims_figure.py
       - src/rsn/report/metrics.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.grasp_metrics}
       - ${paths.grasp_reports}/details.json
       - ${paths.grasp_pose}
       - ${paths.recognition_reports}/metrics.json
     params:
-      - report.claims
+      - report.paper
     outs:
       - ${paths.claims}:
           cache: false
       - ${paths.headline}:
+          cache: false
+      - ${paths.claims_figure}:
           cache: false
 
   report:
@@ -763,8 +774,13 @@ stages:
       - src/rsn/report/metrics.py
       - src/rsn/report/provenance.py
       - src/rsn/report/render.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
+      - ${paths.report_experiments}
+      - ${paths.report_figures}
       - ${paths.claims}
+      - ${paths.claims_figure}
       - ${paths.augment_reports}/segmentation.json
       - ${paths.augment_reports}/recognition.json
       - ${paths.segmentation_reports}/metrics.json
@@ -819,6 +835,7 @@ plots:
       x: predicted
       y:
         reports/recognition/confusion.csv: actual
+  - ${paths.claims_figure}
   - ${paths.grasp_figures}/fig6_pose.png
   - ${paths.grasp_figures}/fig8_trace.png
   - ${paths.grasp_figures}/fig13_success.png

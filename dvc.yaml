@@ -796,6 +796,11 @@ stages:
     params:
       - report
       - profile
+      # Each experiment's table is printed with the config section it ran on.
+      - augment
+      - segmentation
+      - grasp
+      - recognition
     outs:
       - ${paths.report_md}:
           cache: false

@@ -1,11 +1,11 @@
 """The package's structure: imports point one way, and every docstring reference resolves.
 
 Layers, bottom up: the shared helpers (``rsn.io``, ``rsn.images``, ``rsn.imagestore``,
-``rsn.figures``, ``rsn.seeding``, ``rsn.stats``); the paper's sections in the paper's order
-(dataset, augment, segmentation, grasp, recognition); the report; the pipeline's plumbing. A
-module imports from its own layer or below. Inside ``rsn.grasp`` the roles are layered the same
-way (analysis, sim, perception, control, studies, figures; the stage modules on top), and
-``rsn.grasp.analysis`` imports no pybullet, so that it runs on a real robot's logs.
+``rsn.figures``, ``rsn.seeding``, ``rsn.stats``, ``rsn.memo``); the paper's sections in the
+paper's order (dataset, augment, segmentation, grasp, recognition); the report; the pipeline's
+plumbing. A module imports from its own layer or below. Inside ``rsn.grasp`` the roles are
+layered the same way (analysis, sim, perception, control, studies, figures; the stage modules on
+top), and ``rsn.grasp.analysis`` imports no pybullet, so that it runs on a real robot's logs.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
-HELPERS = ("io", "images", "imagestore", "figures", "seeding", "stats")
+HELPERS = ("io", "images", "imagestore", "figures", "seeding", "stats", "memo")
 LAYERS = (
     HELPERS,
     ("dataset",),
@@ -82,6 +82,11 @@ def _arrows() -> list[tuple[str, str]]:
 def test_no_module_imports_from_a_layer_above_its_own() -> None:
     upward = [(module, used) for module, used in _arrows() if _layer(used) > _layer(module)]
     assert not upward, f"imports from a higher layer: {upward}"
+
+
+def test_the_memo_imports_only_the_file_helpers() -> None:
+    # rsn.memo wraps the science's units; it must not depend on any of them.
+    assert _imports(MODULES["rsn.memo"]) == {"rsn.io"}
 
 
 def test_grasp_roles_import_only_their_own_role_or_those_below() -> None:

@@ -505,6 +505,7 @@ stages:
       - src/rsn/grasp/sim/piles.py
       - src/rsn/grasp/sim/vec3.py
       - src/rsn/grasp/sim/world.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - ${paths.params_check}
     params:
@@ -515,6 +516,12 @@ stages:
       - grasp.bench
     outs:
       - ${paths.grasp_sensing_bench}
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_sensing_bench}:
+          persist: true
 
   grasp_simulate:
     cmd: python stages/grasp_simulate.py --params params.yaml
@@ -541,6 +548,7 @@ stages:
       - src/rsn/grasp/sim/vec3.py
       - src/rsn/grasp/sim/world.py
       - src/rsn/grasp/studies/paired_scene.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - ${paths.params_check}
       - ${paths.grasp_sigma}
@@ -565,6 +573,12 @@ stages:
       - ${paths.grasp_trials}
       - ${paths.grasp_simulation}:
           cache: false
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_simulate}:
+          persist: true
 
   # A real robot's logs (grasp.source = logs), validated before grasp_analyse runs: a bad log
   # stops here and leaves the last good analysis in place (its outputs are cache: false).
@@ -664,6 +678,7 @@ stages:
       - src/rsn/grasp/studies/paired_scene.py
       - src/rsn/grasp/studies/tray_clearing.py
       - src/rsn/io.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - src/rsn/stats.py
       - ${paths.params_check}
@@ -690,6 +705,12 @@ stages:
           cache: false
       - ${paths.grasp_tray_figures}/tray_remaining.png:
           cache: false
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_tray}:
+          persist: true
 
   grasp_pose_figure:
     cmd: python stages/grasp_pose_figure.py --params params.yaml

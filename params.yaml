@@ -22,6 +22,10 @@ paths:
   grasp_trials: data/grasp/trials.csv
   grasp_validation: data/grasp/sigma_validation.csv
   grasp_sensing_bench: data/grasp/sensing_bench.csv
+  grasp_memo: data/grasp/memo
+  grasp_memo_simulate: data/grasp/memo/simulate
+  grasp_memo_tray: data/grasp/memo/tray
+  grasp_memo_sensing_bench: data/grasp/memo/sensing_bench
   grasp_reports: reports/grasp
   grasp_logs_check: reports/grasp/logs_check.json
   grasp_sigma: reports/grasp/sigma.json

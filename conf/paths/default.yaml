@@ -30,6 +30,12 @@ grasp_traces: ${.grasp}/traces
 grasp_trials: ${.grasp}/trials.csv
 grasp_validation: ${.grasp}/sigma_validation.csv
 grasp_sensing_bench: ${.grasp}/sensing_bench.csv
+# Per-unit results of the grasp studies (rsn.memo), keyed by each unit's inputs and code, kept
+# across runs: a killed study resumes where it stopped. Safe to delete (everything recomputes).
+grasp_memo: ${.grasp}/memo
+grasp_memo_simulate: ${.grasp_memo}/simulate
+grasp_memo_tray: ${.grasp_memo}/tray
+grasp_memo_sensing_bench: ${.grasp_memo}/sensing_bench
 grasp_reports: ${.reports}/grasp
 # grasp_check_logs' summary of the real robot's logs (grasp.source = logs) it validated
 grasp_logs_check: ${.grasp_reports}/logs_check.json

@@ -11,9 +11,13 @@ the angle between the wrist's axis before the servo and the surface normal the l
 
 Output ``paths.grasp_sensing_bench``: one row per probe, columns ``surface, true_tilt_deg,
 azimuth_deg, estimated_tilt_deg`` (and ``aligned_deg``: the final wrist-to-surface angle).
+Each probe is kept in ``paths.grasp_memo_sensing_bench`` (:mod:`rsn.memo`), so a killed bench
+resumes with the probes it had finished.
 """
 
 from __future__ import annotations
+
+import logging
 
 import numpy as np
 import pandas as pd
@@ -30,7 +34,12 @@ from rsn.grasp.sim.instruments import SHAPES, TYPES
 from rsn.grasp.sim.piles import instrument_shape
 from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.io import atomic_path
+from rsn.memo import Memo
 from rsn.seeding import rng
+
+log = logging.getLogger("rsn")
+# Installed distributions whose versions are part of a probe's memo key.
+PACKAGES = ("numpy", "pybullet")
 
 COLUMNS = ("surface", "true_tilt_deg", "azimuth_deg", "estimated_tilt_deg", "aligned_deg")
 
@@ -106,12 +115,30 @@ def bench_cases(bench: dict) -> list[dict]:
     return plate + tools
 
 
-def run_bench(grasp: dict, seed: int, jobs: int, calibration) -> pd.DataFrame:
-    """Run every bench probe (joblib over `jobs` workers); one row per probe."""
-    rows = Parallel(n_jobs=jobs)(
-        delayed(_probe_case)(case, grasp, seed, calibration) for case in bench_cases(grasp["bench"])
+def run_bench(
+    grasp: dict, seed: int, jobs: int, calibration, memo: str | None = None
+) -> tuple[pd.DataFrame, dict[str, int]]:
+    """Run every bench probe (joblib over `jobs` workers); one row per probe.
+
+    With `memo` (a folder, :mod:`rsn.memo`), each probe is kept there, keyed by the probe, the
+    ``grasp`` settings but the bench's list of probes, the seed, the calibration and the code,
+    and read back on a rerun. Returns the table and the memo's counts (empty without `memo`).
+    """
+    # The bench's probe list says which probes there are, not how one runs: not in its key.
+    probe_grasp = {key: value for key, value in grasp.items() if key != "bench"}
+    cases = bench_cases(grasp["bench"])
+    if memo is None:
+        rows = Parallel(n_jobs=jobs)(
+            delayed(_probe_case)(case, probe_grasp, seed, calibration) for case in cases
+        )
+        return pd.DataFrame(rows, columns=list(COLUMNS)), {}
+    store = Memo(memo, _probe_case, packages=PACKAGES)
+    outcomes = Parallel(n_jobs=jobs)(
+        delayed(store)(case=case, grasp=probe_grasp, seed=seed, calibration=calibration)
+        for case in cases
     )
-    return pd.DataFrame(rows, columns=list(COLUMNS))
+    counts = store.report(outcomes, log, "probes")
+    return pd.DataFrame([o.value for o in outcomes], columns=list(COLUMNS)), counts
 
 
 def summarise(table: pd.DataFrame, *, max_tilt_deg: float) -> dict:
@@ -143,7 +170,9 @@ def run(cfg: DictConfig) -> dict:
         seed,
         **grasp["calibration"],
     )
-    table = run_bench(grasp, seed, int(cfg.jobs), calibration)
+    table, counts = run_bench(
+        grasp, seed, int(cfg.jobs), calibration, memo=cfg.paths.grasp_memo_sensing_bench
+    )
     with atomic_path(cfg.paths.grasp_sensing_bench) as tmp:
         table.to_csv(tmp, index=False, float_format="%.4f")
-    return {"metrics": summarise(table, max_tilt_deg=grasp["bench"]["goal_max_tilt_deg"])}
+    return {"metrics": summarise(table, max_tilt_deg=grasp["bench"]["goal_max_tilt_deg"]) | counts}

@@ -22,10 +22,16 @@ its own pybullet worlds). The sensors are calibrated once in the rig
 Outputs: ``paths.grasp_traces`` (one CSV per trial, :mod:`rsn.grasp.analysis.traces`),
 ``paths.grasp_trials`` (one row per trial) and ``paths.grasp_simulation`` (calibration,
 sigma_ref, per-study trial counts, simulated seconds; wall-clock times go to MLflow only).
+
+Each scene's result is kept in ``paths.grasp_memo_simulate`` (:mod:`rsn.memo`, keyed by the
+scene, its protocols, the ``grasp`` settings a scene receives, the seed, the calibration, the
+gains, sigma_ref and the code): a killed study resumes with the scenes it had finished, and more
+scenes per type compute only the new ones. The outputs are the same bytes either way.
 """
 
 from __future__ import annotations
 
+import logging
 import time
 
 import pandas as pd
@@ -43,6 +49,14 @@ from rsn.grasp.sim.instruments import TYPES
 from rsn.grasp.sim.world import RigParams
 from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.io import atomic_path, write_json
+from rsn.memo import Memo
+
+log = logging.getLogger("rsn")
+# What says which scenes there are, never how one runs: not handed to a scene, so not in its
+# memo key (a scene gets its SceneSpec and protocols instead). More scenes recompute only those.
+STUDY_KEYS = ("trials_per_instrument", "protocols", "studies")
+# Installed distributions whose versions are part of a scene's memo key.
+PACKAGES = ("numpy", "pandas", "pybullet", "scipy")
 
 
 def scene_specs(grasp: dict) -> list[SceneSpec]:
@@ -78,6 +92,28 @@ def scene_specs(grasp: dict) -> list[SceneSpec]:
         for k in range(counts["sensitivity"])
     ]
     return specs
+
+
+def scene_units(grasp: dict, seed: int, calibration, gains, sigma_ref: float) -> list[dict]:
+    """:func:`~rsn.grasp.studies.paired_scene.run_scene`'s keyword arguments for each scene of
+    :func:`scene_specs`: what a scene receives, and so its memo key (:mod:`rsn.memo`).
+
+    The ``grasp`` settings a scene gets leave out :data:`STUDY_KEYS` (which scenes there are:
+    its spec and protocols say which one it is), so more scenes leave the others' keys alone.
+    """
+    scene_grasp = {key: value for key, value in grasp.items() if key not in STUDY_KEYS}
+    return [
+        {
+            "spec": spec,
+            "protocols": _protocols(spec, grasp),
+            "grasp": scene_grasp,
+            "seed": seed,
+            "calibration": calibration,
+            "gains": gains,
+            "sigma_ref": sigma_ref,
+        }
+        for spec in scene_specs(grasp)
+    ]
 
 
 def _protocols(spec: SceneSpec, grasp: dict) -> list[str]:
@@ -137,15 +173,15 @@ def run(cfg: DictConfig) -> dict:
     calibration = calibrate(
         params, Gains.from_config(grasp["control"]), gains, seed, **grasp["calibration"]
     )
-    specs = scene_specs(grasp)
+    memo = Memo(cfg.paths.grasp_memo_simulate, run_scene, packages=PACKAGES)
+    units = scene_units(grasp, seed, calibration, gains, sigma_ref)
     start = time.perf_counter()
-    scenes = Parallel(n_jobs=int(cfg.jobs))(
-        delayed(run_scene)(
-            spec, _protocols(spec, grasp), grasp, seed, calibration, gains, sigma_ref
-        )
-        for spec in tqdm(specs, desc="grasp scenes")
+    outcomes = Parallel(n_jobs=int(cfg.jobs))(
+        delayed(memo)(**unit) for unit in tqdm(units, desc="grasp scenes")
     )
     wall = time.perf_counter() - start
+    counts = memo.report(outcomes, log, "scenes")
+    scenes = [outcome.value for outcome in outcomes]
     results = relabel([trial for scene in scenes for trial in scene], grasp)
     with atomic_path(cfg.paths.grasp_traces, directory=True) as folder:
         for trace, summary in results:
@@ -168,6 +204,6 @@ def run(cfg: DictConfig) -> dict:
     timing = {"scenes_wall_s": wall, "simulated_s_per_wall_s": simulated / wall}
     flat = {k: v for k, v in metrics.items() if isinstance(v, int | float)}
     return {
-        "metrics": flat | timing,
+        "metrics": flat | timing | counts,
         "artifacts": [cfg.paths.grasp_simulation, cfg.paths.grasp_trials],
     }

@@ -12,6 +12,11 @@ the worker count never changes a result).
 Outputs: ``paths.grasp_tray_attempts`` (one row per attempt), ``paths.grasp_tray`` (the
 metrics per protocol, :mod:`rsn.grasp.analysis.tray_metrics`; simulated seconds only, wall time goes
 to MLflow) and the figures under ``paths.grasp_tray_figures`` (:mod:`rsn.grasp.figures.tray`).
+
+Each settled tray and each clearing of a tray under a protocol is kept in ``paths.grasp_memo_tray``
+(:mod:`rsn.memo`; a clearing keyed by the settled tray itself, the protocol, the ``grasp`` settings
+it receives, the seed, the calibration, the gains, sigma_ref and the code): a killed study resumes
+with what it had finished, and the outputs are the same bytes either way.
 """
 
 from __future__ import annotations
@@ -36,8 +41,17 @@ from rsn.grasp.sim.instruments import mayo_set
 from rsn.grasp.sim.world import RigParams, rig_world
 from rsn.grasp.studies.tray_clearing import clear_tray
 from rsn.io import atomic_path, write_json
+from rsn.memo import Memo
 
 log = logging.getLogger("rsn")
+# What says which trays and protocols there are (or draws the figure, or the bootstrap), never
+# how a tray is cleared: not handed to a clearing, so not in its memo key. More trays clear only
+# the new ones.
+STUDY_KEYS = ("trays", "protocols", "figure_tray", "snapshot_every", "bootstrap")
+# What settling a tray reads.
+SETTLE_KEYS = ("rig", "settle_s", "standing_fraction")
+# Installed distributions whose versions are part of a memo key.
+PACKAGES = ("numpy", "pandas", "pybullet", "scipy")
 
 
 def _settle(index: int, grasp: dict, seed: int) -> Tray:
@@ -46,6 +60,10 @@ def _settle(index: int, grasp: dict, seed: int) -> Tray:
         return settled_tray(
             client, index, seed, standing_fraction=grasp["standing_fraction"], settle_steps=steps
         )
+
+
+def _prefixed(counts: dict[str, int], prefix: str) -> dict[str, int]:
+    return {prefix + key: value for key, value in counts.items()}
 
 
 def _protocols(settings: dict) -> tuple[list[str], list[str]]:
@@ -74,24 +92,37 @@ def run(cfg: DictConfig) -> dict:
     )
     start = time.perf_counter()
     jobs = int(cfg.jobs)
-    settled = Parallel(n_jobs=jobs)(delayed(_settle)(k, grasp, seed) for k in range(trays))
+    folder = cfg.paths.grasp_memo_tray
+    settle = Memo(folder, _settle, packages=PACKAGES)
+    settle_grasp = {key: grasp[key] for key in SETTLE_KEYS}
+    settled = Parallel(n_jobs=jobs)(
+        delayed(settle)(index=k, grasp=settle_grasp, seed=seed) for k in range(trays)
+    )
+    counts = _prefixed(settle.report(settled, log, "settled trays"), "settle_")
     figure_tray = int(settings["figure_tray"]) % trays
     every = int(settings["snapshot_every"])
-    work = [(tray, p) for tray in settled for p in protocols]
-    results = Parallel(n_jobs=jobs)(
-        delayed(clear_tray)(
-            tray,
-            protocol,
-            grasp,
-            seed,
-            calibration,
-            gains,
-            sigma_ref,
+    work = [(outcome.value, p) for outcome in settled for p in protocols]
+    clear = Memo(folder, clear_tray, packages=PACKAGES)
+    clear_grasp = {
+        **grasp,
+        "tray": {k: v for k, v in settings.items() if k not in STUDY_KEYS},
+    }
+    outcomes = Parallel(n_jobs=jobs)(
+        delayed(clear)(
+            tray=tray,
+            protocol=protocol,
+            grasp=clear_grasp,
+            seed=seed,
+            calibration=calibration,
+            gains=gains,
+            sigma_ref=sigma_ref,
             snapshot_every=every if tray.index == figure_tray else None,
         )
         for tray, protocol in tqdm(work, desc="grasp trays")
     )
     wall = time.perf_counter() - start
+    counts |= clear.report(outcomes, log, "tray clearings")
+    results = [outcome.value for outcome in outcomes]
     attempts = pd.DataFrame([row for rows, _ in results for row in rows])
     with atomic_path(cfg.paths.grasp_tray_attempts) as tmp:
         attempts.to_csv(tmp, index=False, float_format="%.6g")
@@ -124,6 +155,6 @@ def run(cfg: DictConfig) -> dict:
     }
     simulated = float(attempts["duration_s"].sum())
     return {
-        "metrics": flat | {"wall_s": wall, "simulated_s_per_wall_s": simulated / wall},
+        "metrics": flat | {"wall_s": wall, "simulated_s_per_wall_s": simulated / wall} | counts,
         "artifacts": [cfg.paths.grasp_tray, cfg.paths.grasp_tray_attempts],
     }

@@ -131,7 +131,9 @@ def _entries(memo: Path) -> dict[str, int]:
     }
 
 
-def _kill_and_resume(tmp_path: Path, stage: str, memo_key: str, total: int, *overrides: str):
+def _kill_and_resume(
+    tmp_path: Path, stage: str, memo_key: str, total: int, *overrides: str, read_back: bool
+):
     cold, resumed = tmp_path / "cold", tmp_path / "resumed"
     for root in (cold, resumed):
         root.mkdir()
@@ -151,22 +153,24 @@ def _kill_and_resume(tmp_path: Path, stage: str, memo_key: str, total: int, *ove
     assert _outputs(resumed) == _outputs(cold) and len(_outputs(cold)) >= 1
     print(f"{stage}: killed with {left} of {total} units done; the rerun computed")
     print(f"  {again['computed']}, read back {again['reused']}; outputs {_outputs(cold)}")
-    # A third run reads everything back and still writes the same bytes.
-    assert _run(stage, resumed, *overrides)["computed"] == 0
-    assert _outputs(resumed) == _outputs(cold)
+    if read_back:  # a third run reads everything back and still writes the same bytes
+        assert _run(stage, resumed, *overrides)["computed"] == 0
+        assert _outputs(resumed) == _outputs(cold)
     return _outputs(cold), left
 
 
 def test_a_killed_sensing_bench_resumes_with_the_probes_it_finished(tmp_path: Path) -> None:
     outputs, left = _kill_and_resume(
-        tmp_path, "grasp_sensing_bench", "sensing_bench", 30, *BENCH, "jobs=2"
+        tmp_path, "grasp_sensing_bench", "sensing_bench", 30, *BENCH, "jobs=2", read_back=False
     )
-    assert list(outputs) == ["data/grasp/sensing_bench.csv"]
+    assert list(outputs) == ["data/grasp/sensing_bench.csv"]  # (read back whole: next tests)
 
 
 @pytest.mark.slow  # five scenes three times in the rig, ~70 s on 2 busy cores
 def test_a_killed_simulation_resumes_with_the_scenes_it_finished(tmp_path: Path) -> None:
-    outputs, _ = _kill_and_resume(tmp_path, "grasp_simulate", "simulate", 5, *SIMULATE, "jobs=2")
+    outputs, _ = _kill_and_resume(
+        tmp_path, "grasp_simulate", "simulate", 5, *SIMULATE, "jobs=2", read_back=True
+    )
     assert "data/grasp/trials.csv" in outputs and "reports/grasp/simulation.json" in outputs
     assert sum(k.startswith("data/grasp/traces/") for k in outputs) == 3 * 5  # three studies
 

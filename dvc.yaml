@@ -3,13 +3,15 @@
 stages:
   # First: every other stage depends on its token, so a bad parameter stops `dvc repro` here,
   # before DVC removes any stage's outputs. It hashes the whole params.yaml (a misspelt key
-  # anywhere reruns it) and conf/ (the schema's keys and types).
+  # anywhere reruns it) and conf/ (the schema's keys and types, and the report's tables, which
+  # it loads: they are files of conf/ outside params.yaml).
   check_params:
     cmd: python stages/check_params.py --params params.yaml
     deps:
       - stages/check_params.py
       - src/rsn/pipeline/check_params.py
       - src/rsn/pipeline/schema.py
+      - src/rsn/report/tables.py
       - conf
     params:
       - params.yaml:
@@ -505,6 +507,7 @@ stages:
       - src/rsn/grasp/sim/piles.py
       - src/rsn/grasp/sim/vec3.py
       - src/rsn/grasp/sim/world.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - ${paths.params_check}
     params:
@@ -515,6 +518,12 @@ stages:
       - grasp.bench
     outs:
       - ${paths.grasp_sensing_bench}
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_sensing_bench}:
+          persist: true
 
   grasp_simulate:
     cmd: python stages/grasp_simulate.py --params params.yaml
@@ -541,6 +550,7 @@ stages:
       - src/rsn/grasp/sim/vec3.py
       - src/rsn/grasp/sim/world.py
       - src/rsn/grasp/studies/paired_scene.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - ${paths.params_check}
       - ${paths.grasp_sigma}
@@ -565,6 +575,12 @@ stages:
       - ${paths.grasp_trials}
       - ${paths.grasp_simulation}:
           cache: false
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_simulate}:
+          persist: true
 
   # A real robot's logs (grasp.source = logs), validated before grasp_analyse runs: a bad log
   # stops here and leaves the last good analysis in place (its outputs are cache: false).
@@ -664,6 +680,7 @@ stages:
       - src/rsn/grasp/studies/paired_scene.py
       - src/rsn/grasp/studies/tray_clearing.py
       - src/rsn/io.py
+      - src/rsn/memo.py
       - src/rsn/seeding.py
       - src/rsn/stats.py
       - ${paths.params_check}
@@ -690,6 +707,12 @@ stages:
           cache: false
       - ${paths.grasp_tray_figures}/tray_remaining.png:
           cache: false
+      # Per-unit results (rsn.memo), kept across runs (persist) so that a killed study resumes
+      # where it stopped; a cache, never a result (the other outs are the same bytes without it).
+      # In the DVC cache, like segment_grabcut's memo, so that a clone or a temporary experiment
+      # workspace checks it out instead of rerunning the stage (data/ is not in git).
+      - ${paths.grasp_memo_tray}:
+          persist: true
 
   grasp_pose_figure:
     cmd: python stages/grasp_pose_figure.py --params params.yaml
@@ -733,25 +756,34 @@ stages:
       - ${paths.grasp_figures}/fig6_pose.png:
           cache: false
 
+  # The claims and the report's tables are data, not params: files of conf/ outside
+  # params.yaml (DVC parses params.yaml once per stage), listed here as deps; their ${...}
+  # resolve against the params listed (report.paper: the paper's numbers).
   claims:
     cmd: python stages/claims.py --params params.yaml
     deps:
       - ${paths.params_check}
       - stages/claims.py
+      - src/rsn/figures.py
       - src/rsn/report/claims.py
+      - src/rsn/report/claims_figure.py
       - src/rsn/report/metrics.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
       - ${paths.segmentation_reports}/metrics.json
       - ${paths.grasp_metrics}
       - ${paths.grasp_reports}/details.json
       - ${paths.grasp_pose}
       - ${paths.recognition_reports}/metrics.json
     params:
-      - report.claims
+      - report.paper
     outs:
       - ${paths.claims}:
           cache: false
       - ${paths.headline}:
+          cache: false
+      - ${paths.claims_figure}:
           cache: false
 
   report:
@@ -763,8 +795,13 @@ stages:
       - src/rsn/report/metrics.py
       - src/rsn/report/provenance.py
       - src/rsn/report/render.py
+      - src/rsn/report/tables.py
       - src/rsn/report/verdicts.py
+      - ${paths.report_claims}
+      - ${paths.report_experiments}
+      - ${paths.report_figures}
       - ${paths.claims}
+      - ${paths.claims_figure}
       - ${paths.augment_reports}/segmentation.json
       - ${paths.augment_reports}/recognition.json
       - ${paths.segmentation_reports}/metrics.json
@@ -780,6 +817,11 @@ stages:
     params:
       - report
       - profile
+      # Each experiment's table is printed with the config section it ran on.
+      - augment
+      - segmentation
+      - grasp
+      - recognition
     outs:
       - ${paths.report_md}:
           cache: false
@@ -819,6 +861,7 @@ plots:
       x: predicted
       y:
         reports/recognition/confusion.csv: actual
+  - ${paths.claims_figure}
   - ${paths.grasp_figures}/fig6_pose.png
   - ${paths.grasp_figures}/fig8_trace.png
   - ${paths.grasp_figures}/fig13_success.png

@@ -30,6 +30,12 @@ grasp_traces: ${.grasp}/traces
 grasp_trials: ${.grasp}/trials.csv
 grasp_validation: ${.grasp}/sigma_validation.csv
 grasp_sensing_bench: ${.grasp}/sensing_bench.csv
+# Per-unit results of the grasp studies (rsn.memo), keyed by each unit's inputs and code, kept
+# across runs: a killed study resumes where it stopped. Safe to delete (everything recomputes).
+grasp_memo: ${.grasp}/memo
+grasp_memo_simulate: ${.grasp_memo}/simulate
+grasp_memo_tray: ${.grasp_memo}/tray
+grasp_memo_sensing_bench: ${.grasp_memo}/sensing_bench
 grasp_reports: ${.reports}/grasp
 # grasp_check_logs' summary of the real robot's logs (grasp.source = logs) it validated
 grasp_logs_check: ${.grasp_reports}/logs_check.json
@@ -49,7 +55,15 @@ grasp_tray_figures: ${.grasp_figures}
 recognition: ${.data}/recognition
 recognition_reports: ${.reports}/recognition
 # report
+# The report's tables: data, not parameters, so files of conf/ outside the Hydra defaults list
+# (not in params.yaml); the stages that read them list them as deps (rsn.report.tables).
+conf: conf
+report_claims: ${.conf}/report/claims.yaml
+report_experiments: ${.conf}/report/experiments.yaml
+report_figures: ${.conf}/report/figures.yaml
 claims: ${.reports}/claims.json
 headline: ${.reports}/headline.json
+# every level claim, ours against the paper's number (stage claims; atop the report)
+claims_figure: ${.reports}/figures/claims.png
 report_html: ${.reports}/index.html
 report_md: ${.reports}/REPORT.md

@@ -47,6 +47,19 @@ background:
   # them, read off that statistic, never off an accuracy.
   shading_tolerance: 0.05
   shading_min_fraction: 0.2
+  # chromatic only (on the pictures shading relights; the others are robust): chromaticity
+  # (log B/G, log R/G), which a cast shadow leaves unchanged, in robust standard deviations of
+  # the pad's own. Beyond `chroma_exclude_sigmas` a pixel is inpainted out of the light's
+  # median (the steel must not tip it); a relit foreground pixel must lie within
+  # `chroma_near_px` of a pixel beyond `chroma_near_sigmas` (a relit strip of the pad's
+  # chromaticity along a misjudged light edge is no instrument). Set on CLEAN pictures only
+  # (bench/bench_lighting.py, never on an accuracy): the bound removes at most 1 % of the
+  # robust mask of a clean picture, and `chroma_variance_scale` (relit variance over the
+  # relit pad's spread) makes a clean picture, relit, give the robust mask.
+  chroma_exclude_sigmas: 6.0
+  chroma_near_sigmas: 3.0
+  chroma_near_px: 4
+  chroma_variance_scale: 2.0
   # MOG2 varThreshold (squared Mahalanobis distance). OpenCV's default 16 keeps the pad's
   # wrinkles in darkened (PCA-lit) images; 45 was chosen by eye on a dozen hard images (dark,
   # overexposed, steel rings), never on accuracy.

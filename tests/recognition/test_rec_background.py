@@ -22,6 +22,10 @@ RING = BackgroundSettings(
     shading_scale=4,
     shading_tolerance=0.05,
     shading_min_fraction=0.2,
+    chroma_exclude_sigmas=6.0,
+    chroma_near_sigmas=3.0,
+    chroma_near_px=4,
+    chroma_variance_scale=2.0,
     var_threshold=30,
     smooth_px=3,
 )

@@ -29,6 +29,10 @@ ROBUST = BackgroundSettings(
     shading_scale=4,
     shading_tolerance=0.05,
     shading_min_fraction=0.2,
+    chroma_exclude_sigmas=6.0,
+    chroma_near_sigmas=3.0,
+    chroma_near_px=4,
+    chroma_variance_scale=2.0,
     var_threshold=45,
     # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
     smooth_px=3,

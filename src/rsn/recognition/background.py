@@ -10,7 +10,7 @@ reconstruction uses nothing but the image's own colours, so it never sees the im
 aspect ratio. On the robot the model would be built once per pad, from a real empty frame;
 here it is built per image (``bench/bench_recognition.py`` times both).
 
-Three methods (``recognition.background.method``):
+Four methods (``recognition.background.method``):
 
 ``ring``
     The field fitted to a ring just inside the border
@@ -37,6 +37,25 @@ Three methods (``recognition.background.method``):
     shadow, its absolute contrast does not (the ``robust`` model's failure). A relit model
     relights every frame it is given by that frame's own light (on the robot the arm's
     shadow moves); the test is made once, when the model is fitted.
+``chromatic``
+    ``shading`` with shadow-invariant evidence, for the pictures ``shading`` relights (the
+    others keep the ``robust`` model, their masks bit-equal to it). A cast shadow multiplies
+    the three channels by one gain, so it keeps the pad's chromaticity; the steel, yellowish
+    or grey on the bluish pad, departs from it
+    (:func:`~rsn.recognition.pad_fit.chroma_distortion`, in robust standard deviations of
+    the pad's own chromaticity, :func:`~rsn.recognition.pad_fit.chroma_reference`). It is
+    used twice. (1) The light: pixels beyond ``chroma_exclude_sigmas`` are inpainted out of
+    the picture before the light's median, so the instrument's dark steel no longer tips the
+    light of a window near a shadow edge (the relit steel came out pad-bright there, and the
+    mask lost it). (2) The mask: a relit pixel is foreground only within ``chroma_near_px``
+    of chromatic evidence (beyond ``chroma_near_sigmas``, opened by a 3 px square against
+    the pad's speckle): a light edge the median rounds (a wide penumbra, a narrow band) or
+    misplaces relights to a bright or dark strip of the pad's chromaticity, far from any
+    steel, and drops out; the steel's own outline, sharper in brightness than in JPEG's
+    half-resolution chromaticity, is kept from the relit picture. Relit steel stands out
+    more than the same steel under the ``robust`` model (the relit pad is flatter, its
+    spread smaller), so the relit variance is ``chroma_variance_scale`` times its spread:
+    set so that a clean picture relit gives ``robust``'s mask (``conf/recognition``).
 """
 
 from __future__ import annotations
@@ -48,6 +67,8 @@ import numpy as np
 
 from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
+    chroma_distortion,
+    chroma_reference,
     content_box,
     empty_pad_frame,
     pad_light,
@@ -61,6 +82,42 @@ from rsn.recognition.settings import BackgroundSettings
 _VAR_MIN, _VAR_MAX = 4.0, 75.0
 # Median absolute deviation to standard deviation, for Gaussian noise.
 _MAD_TO_SIGMA = 1.4826
+
+
+@dataclass(frozen=True)
+class ChromaEvidence:
+    """The ``chromatic`` method's shadow-invariant evidence (module docstring).
+
+    Attributes
+    ----------
+    centre, spread : (2,) float32
+        The pad's chromaticity and its robust standard deviation
+        (:func:`~rsn.recognition.pad_fit.chroma_reference`).
+    exclude_sigmas : float
+        Pixels farther than this are inpainted out before the light's median.
+    near_sigmas : float
+        Pixels farther than this are chromatic evidence of the instrument.
+    near_px : int
+        A relit foreground pixel must lie this close (px) to chromatic evidence.
+    """
+
+    centre: np.ndarray
+    spread: np.ndarray
+    exclude_sigmas: float
+    near_sigmas: float
+    near_px: int
+
+    def distortion(self, picture: np.ndarray) -> np.ndarray:
+        """(h, w) float32 :func:`~rsn.recognition.pad_fit.chroma_distortion` of `picture`."""
+        return chroma_distortion(picture, self.centre, self.spread)
+
+    def near(self, distortion: np.ndarray) -> np.ndarray:
+        """(h, w) uint8: 255 within :attr:`near_px` of chromatic evidence, 0 elsewhere."""
+        evidence = (distortion > self.near_sigmas).astype(np.uint8)
+        evidence = cv2.morphologyEx(evidence, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        side = 2 * self.near_px + 1
+        grown = cv2.dilate(evidence, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (side, side)))
+        return grown * np.uint8(255)
 
 
 @dataclass(frozen=True)
@@ -83,6 +140,9 @@ class PadModel:
         ``(window_px, scale)`` of :func:`~rsn.recognition.pad_fit.pad_light`: an image is
         relit by its own light before it meets the model (``shading``, fitted on a shadowed
         picture); None: as it is.
+    chroma : ChromaEvidence or None
+        ``chromatic`` on a relit picture: the light and the mask use the chromaticity
+        (module docstring); None otherwise.
     """
 
     frame: np.ndarray
@@ -91,6 +151,7 @@ class PadModel:
     box: tuple[int, int, int, int]
     denoise_px: int
     shading: tuple[int, int] | None = None
+    chroma: ChromaEvidence | None = None
 
     def picture(self, image: np.ndarray) -> np.ndarray:
         """The part of `image` inside :attr:`box`."""
@@ -106,7 +167,7 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     image : (H, W, 3) uint8
         BGR pad image with an instrument (or the empty pad itself).
     settings : BackgroundSettings
-        ``method`` ``ring``, ``robust`` or ``shading`` (module docstring).
+        ``method`` ``ring``, ``robust``, ``shading`` or ``chromatic`` (module docstring).
 
     Returns
     -------
@@ -143,19 +204,26 @@ def fit_pad_scene(
     model : PadModel
     mask : (h, w) uint8
     scene : (h, w, 3) uint8
-        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``): the
-        instrument under uniform light, no shadow edge across its ROI.
+        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``,
+        ``chromatic``): the instrument under uniform light, no shadow edge across its ROI.
     """
-    model, picture = _fitted(image, settings)
-    mask = _foreground(model, picture, settings.smooth_px)
+    model, picture, near = _fitted_near(image, settings)
+    mask = _foreground(model, picture, settings.smooth_px, near)
     return model, mask, picture if model.shading is not None else model.picture(image)
 
 
 def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
-    # The model and the picture it learnt from, as the model sees images (denoised).
+    return _fitted_near(image, settings)[:2]
+
+
+def _fitted_near(
+    image: np.ndarray, settings: BackgroundSettings
+) -> tuple[PadModel, np.ndarray, np.ndarray | None]:
+    # The model, the picture it learnt from, as the model sees images (denoised), and the
+    # ``chromatic`` mask's bound (ChromaEvidence.near; None: no bound).
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
-    shading = None
+    shading, chroma, near = None, None, None
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
         picture = image
@@ -172,7 +240,7 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
             outlier_sigmas=settings.outlier_sigmas,
             iterations=settings.iterations,
         )
-        if settings.method == "shading":
+        if settings.method in ("shading", "chromatic"):
             light = pad_light(
                 picture, window_px=settings.shading_window_px, scale=settings.shading_scale
             )
@@ -181,6 +249,27 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
             # it explains keeps the robust model, and every uniform-light result with it.
             if missed > settings.shading_min_fraction:
                 shading = (settings.shading_window_px, settings.shading_scale)
+                scale = 1.0
+                if settings.method == "chromatic":
+                    centre, chroma_spread = chroma_reference(
+                        picture, step_px=settings.fit_step_px
+                    )
+                    chroma = ChromaEvidence(
+                        centre=centre,
+                        spread=chroma_spread,
+                        exclude_sigmas=settings.chroma_exclude_sigmas,
+                        near_sigmas=settings.chroma_near_sigmas,
+                        near_px=settings.chroma_near_px,
+                    )
+                    distortion = chroma.distortion(picture)
+                    light = pad_light(
+                        picture,
+                        window_px=settings.shading_window_px,
+                        scale=settings.shading_scale,
+                        exclude=distortion > chroma.exclude_sigmas,
+                    )
+                    near = chroma.near(distortion)
+                    scale = settings.chroma_variance_scale
                 picture = relit(picture, light)
                 # The relit pad is grey RELIT_LEVEL by construction; its spread about it
                 # (robust: the instrument is a minority), on the fit's grid.
@@ -190,7 +279,7 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
                 spread = _MAD_TO_SIGMA * np.median(
                     np.abs(grid.astype(np.float32) - RELIT_LEVEL), axis=0
                 )
-                variance = float(np.mean(spread**2))
+                variance = scale * float(np.mean(spread**2))
     variance = float(np.clip(variance, _VAR_MIN, _VAR_MAX))
     subtractor = cv2.createBackgroundSubtractorMOG2(
         history=1, varThreshold=settings.var_threshold, detectShadows=False
@@ -207,8 +296,9 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
         box=box,
         denoise_px=size,
         shading=shading,
+        chroma=chroma,
     )
-    return model, picture
+    return model, picture, near
 
 
 def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np.ndarray:
@@ -243,12 +333,28 @@ def foreground_scene(
     denoised = _denoised(picture, model.denoise_px)
     if model.shading is None:
         return _foreground(model, denoised, smooth_px), picture
-    denoised = _relit(denoised, model.shading)
-    return _foreground(model, denoised, smooth_px), denoised
+    if model.chroma is None:
+        denoised = _relit(denoised, model.shading)
+        return _foreground(model, denoised, smooth_px), denoised
+    window_px, scale = model.shading
+    distortion = model.chroma.distortion(denoised)
+    light = pad_light(
+        denoised,
+        window_px=window_px,
+        scale=scale,
+        exclude=distortion > model.chroma.exclude_sigmas,
+    )
+    denoised = relit(denoised, light)
+    return _foreground(model, denoised, smooth_px, model.chroma.near(distortion)), denoised
 
 
-def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.ndarray:
+def _foreground(
+    model: PadModel, denoised: np.ndarray, smooth_px: int, near: np.ndarray | None = None
+) -> np.ndarray:
     mask = model.subtractor.apply(denoised, learningRate=0.0)
+    if near is not None:
+        # ``chromatic``: relit brightness counts only near chromatic evidence.
+        mask = cv2.bitwise_and(mask, near)
     if smooth_px > 1:
         kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (smooth_px, smooth_px))
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)

@@ -12,8 +12,10 @@ Two reconstructions of the pad's illumination as a quadratic field per channel:
 A smooth field cannot follow a cast shadow's edge. :func:`pad_light` is a piecewise one: a
 large median filter of the image, which keeps a straight step or ramp of the light where it
 is (the median of a step is the step) and drops the thin instrument (a minority of every
-window it lies in); :func:`unexplained` measures how much of it the smooth field misses, and
-:func:`relit` divides the image by it.
+window it lies in; or inpainted away first, where its colour gives it away); :func:`unexplained`
+measures how much of it the smooth field misses, and :func:`relit` divides the image by it.
+:func:`chroma_reference` and :func:`chroma_distortion` measure a pixel's chromaticity against
+the pad's, which no shadow changes.
 
 :func:`content_box` finds the rows and columns of padding at an image's border (a replicated
 border line or a flat fill), which carry no picture.
@@ -34,6 +36,9 @@ _MAD_TO_SIGMA = 1.4826
 # The relit pad's grey (:func:`relit`): near the real pad's (210-225 in the data set), and
 # below 255 so that steel up to 1.27 times as bright as the pad is not clipped.
 RELIT_LEVEL = 200.0
+# pad_light's inpainting radius (px of the shrunk image): the instrument, at most ~15 px wide,
+# is at most 4 px wide there.
+_INPAINT_RADIUS_PX = 3
 
 
 def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[np.ndarray, float]:
@@ -129,7 +134,9 @@ def robust_pad_frame(
     return _field(coefficients, width, height), _robust_variance(residual[inliers])
 
 
-def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
+def pad_light(
+    image: np.ndarray, *, window_px: int, scale: int, exclude: np.ndarray | None = None
+) -> np.ndarray:
     """The pad's light behind `image`, shadow edges kept: a `window_px` median, shrunk.
 
     Parameters
@@ -142,6 +149,11 @@ def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
     scale : int, keyword-only
         The median runs on the image shrunk by this factor (area-averaged): the cost falls by
         `scale` squared.
+    exclude : (H, W) uint8 or bool, optional, keyword-only
+        Pixels known not to be pad (nonzero; the instrument by its colour,
+        :func:`chroma_distortion`): on the shrunk image every pixel they touch, grown by one, is
+        inpainted from the pad around it (OpenCV's Telea) before the median, so the
+        instrument's dark steel no longer tips the median of a window near a shadow edge.
 
     Returns
     -------
@@ -155,9 +167,14 @@ def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
             f"window_px={window_px}, scale={scale}: need scale >= 1 and window_px >= 3 * scale"
         )
     height, width = image.shape[:2]
-    small = cv2.resize(
-        image, (max(width // scale, 1), max(height // scale, 1)), interpolation=cv2.INTER_AREA
-    )
+    size = (max(width // scale, 1), max(height // scale, 1))
+    small = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
+    if exclude is not None:
+        touched = cv2.resize((exclude > 0).astype(np.uint8), size, interpolation=cv2.INTER_AREA)
+        touched = cv2.dilate((touched > 0).astype(np.uint8), np.ones((3, 3), np.uint8))
+        # All of it excluded leaves nothing to inpaint from: the median as it is.
+        if touched.any() and not touched.all():
+            small = cv2.inpaint(small, touched, _INPAINT_RADIUS_PX, cv2.INPAINT_TELEA)
     # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
     return cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
 
@@ -184,6 +201,67 @@ def unexplained(light: np.ndarray, frame: np.ndarray, *, tolerance: float) -> fl
     field = cv2.resize(frame, (width, height), interpolation=cv2.INTER_AREA).astype(np.float32)
     ratio = light.astype(np.float32) / np.maximum(field, 1.0)
     return float(np.mean(np.abs(ratio - 1.0).max(axis=2) > tolerance))
+
+
+def chroma_reference(image: np.ndarray, *, step_px: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pad's chromaticity and its robust spread, from a grid of `image`'s pixels.
+
+    Chromaticity is ``(log (B + 1) / (G + 1), log (R + 1) / (G + 1))``: a cast shadow, a
+    gradient or an exposure multiplies the three channels by one gain and leaves it unchanged.
+    The pad is the majority of the image, so the median is the pad's and the median absolute
+    deviation its wrinkles' and noise's.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR pad image (denoised).
+    step_px : int, keyword-only
+        Every `step_px`-th pixel of each row and column is read (as :func:`robust_pad_frame`).
+
+    Returns
+    -------
+    centre : (2,) float32
+        The pad's chromaticity.
+    spread : (2,) float32
+        Its robust standard deviation per coordinate (at least 1e-3).
+    """
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    offset = step_px // 2
+    grid = _log_chroma(image[offset::step_px, offset::step_px]).reshape(-1, 2)
+    centre = np.median(grid, axis=0)
+    spread = _MAD_TO_SIGMA * np.median(np.abs(grid - centre), axis=0)
+    return centre.astype(np.float32), np.maximum(spread, 1e-3).astype(np.float32)
+
+
+def chroma_distortion(image: np.ndarray, centre: np.ndarray, spread: np.ndarray) -> np.ndarray:
+    """How far each pixel's chromaticity lies from the pad's, in robust standard deviations.
+
+    A shadowed or unevenly lit pad keeps the pad's chromaticity (distortion of the order of
+    1); the instruments' yellowish or grey steel on the bluish pad does not. The distortion
+    cannot see a steel part of the pad's own hue, nor tell a shadow from dark steel: it is
+    evidence beside the brightness, not a mask.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR image (denoised).
+    centre, spread : (2,) float32
+        :func:`chroma_reference`.
+
+    Returns
+    -------
+    (H, W) float32
+        The Euclidean norm of the standardised chromaticity difference (>= 0).
+    """
+    standardised = (_log_chroma(image) - centre) / spread
+    return np.sqrt(np.einsum("...c,...c->...", standardised, standardised))
+
+
+def _log_chroma(image: np.ndarray) -> np.ndarray:
+    # (..., 2) float32: log((B + 1) / (G + 1)), log((R + 1) / (G + 1)).
+    logs = np.log(image.astype(np.float32) + 1.0)
+    return logs[..., [0, 2]] - logs[..., 1:2]
 
 
 def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from typing import Any
 
-BACKGROUND_METHODS = ("ring", "robust", "shading")
+BACKGROUND_METHODS = ("ring", "robust", "shading", "chromatic")
 
 
 def _pick(cls: type, section: Mapping[str, Any], **casts: Any) -> dict[str, Any]:
@@ -27,7 +27,7 @@ class BackgroundSettings:
 
     Attributes
     ----------
-    method : {"ring", "robust", "shading"}
+    method : {"ring", "robust", "shading", "chromatic"}
         How the empty pad is reconstructed (:mod:`rsn.recognition.background`).
     ring_px, inset_px : int
         The ``ring`` method's border ring: width, and distance from the image border.
@@ -39,7 +39,7 @@ class BackgroundSettings:
     iterations : int
         The ``robust`` method's refits, each on the previous fit's inliers.
     denoise_px : int
-        The ``robust`` and ``shading`` methods pass the picture through a median filter of
+        The ``robust``, ``shading`` and ``chromatic`` methods pass the picture through a median filter of
         this side first.
     shading_window_px, shading_scale : int
         The ``shading`` method's light: a median of this side (px), computed on the picture
@@ -47,6 +47,15 @@ class BackgroundSettings:
     shading_tolerance, shading_min_fraction : float
         ``shading`` relights a picture when its light departs from the smooth field by more
         than `shading_tolerance` (a fraction) over more than `shading_min_fraction` of it.
+        ``chromatic`` uses the same light, test and relighting.
+    chroma_exclude_sigmas, chroma_near_sigmas : float
+        ``chromatic``: pixels whose chromaticity lies farther than this many robust standard
+        deviations from the pad's are inpainted out of the light's median / are evidence of
+        the instrument.
+    chroma_near_px : int
+        ``chromatic``: a relit foreground pixel lies within this distance (px) of evidence.
+    chroma_variance_scale : float
+        ``chromatic``: the relit model's variance is this times the relit pad's spread.
     var_threshold : float
         MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
     smooth_px : int
@@ -64,6 +73,10 @@ class BackgroundSettings:
     shading_scale: int
     shading_tolerance: float
     shading_min_fraction: float
+    chroma_exclude_sigmas: float
+    chroma_near_sigmas: float
+    chroma_near_px: int
+    chroma_variance_scale: float
     var_threshold: float
     smooth_px: int
 
@@ -84,6 +97,10 @@ class BackgroundSettings:
             shading_scale=int,
             shading_tolerance=float,
             shading_min_fraction=float,
+            chroma_exclude_sigmas=float,
+            chroma_near_sigmas=float,
+            chroma_near_px=int,
+            chroma_variance_scale=float,
             var_threshold=float,
             smooth_px=int,
         )

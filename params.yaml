@@ -462,7 +462,8 @@ recognition:
     chroma_exclude_sigmas: 6.0
     chroma_near_sigmas: 3.0
     chroma_near_px: 4
-    chroma_variance_scale: 2.0
+    chroma_variance_scale: 1.5
+    chroma_flat_ratio: 0.85
     var_threshold: 45
     smooth_px: 7
   roi:
@@ -509,7 +510,7 @@ recognition:
   robustness:
     candidates:
     - robust
-    - shading
+    - chromatic
     images_per_original: 2
     inner_folds: 3
     perturbations:

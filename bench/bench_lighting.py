@@ -1,4 +1,5 @@
-"""The foreground under the light of a robot cell: ``robust`` (today's) against ``shading``.
+"""The foreground under the light of a robot cell: ``robust`` (today's) against ``shading`` and
+``chromatic`` (the shadow-aware candidates).
 
 On the published recognition set, read from the dataset's zip (``$RSN_DATASET_MIRROR``, no
 pipeline stage needed), its groups the published originals (``Y // 32`` of ``X_Y.jpg``; the
@@ -12,9 +13,15 @@ eleven duplicate pairs the stage merges are not merged here). For each backgroun
   fitted on the clean images of the training folds (TRAIN_VARIANTS variants of each original,
   fewer than the stage's 32 to keep the bench short), scored on TEST_VARIANTS lit variants of
   each test original (not found = wrong, counted apart), with a 95 % group-bootstrap interval;
-* cost: background model + ``locate`` + ROI-HOG per image, one core, the ratio of
-  ``shading`` to ``robust`` in this run (on this data set both are fitted per image), on
-  clean images and under a hard shadow; ``--cost`` measures it alone.
+* cost: background model + ``locate`` + ROI-HOG per image, one core, the ratio of each
+  method to ``robust`` in this run (on this data set all are fitted per image), on clean
+  images and under a hard shadow; ``--cost`` measures it alone.
+
+``--methods a,b`` scores those methods only (``robust`` is always timed, the cost's base).
+``--calibrate`` prints, on CLEAN images only, the statistics ``chromatic``'s parameters are
+read off (``conf/recognition/paper.yaml``): the share of the pad and of the robust mask beyond
+each chromatic bound, the share of the robust mask the nearness bound removes, and the IoU of a
+clean picture relit (the gate forced open) with its robust mask at each variance scale.
 """
 
 from __future__ import annotations
@@ -24,6 +31,7 @@ import statistics
 import sys
 import time
 import zipfile
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -32,16 +40,18 @@ from omegaconf import OmegaConf
 from threadpoolctl import threadpool_limits
 
 from rsn.dataset.archive import MIRROR_ENV
+from rsn.recognition import background
 from rsn.recognition.bootstrap import accuracy_interval, group_weights
 from rsn.recognition.chain import describe, locate
 from rsn.recognition.evaluation import NOT_FOUND, fit_predict, grouped_folds
+from rsn.recognition.pad_fit import chroma_distortion, chroma_reference, content_box
 from rsn.recognition.perturb import LIGHTING, Perturbation
 from rsn.recognition.robustness import with_method
 from rsn.recognition.settings import ChainSettings
 from rsn.seeding import int_seed
 
 ROOT = Path(__file__).resolve().parents[1]
-METHODS = ("robust", "shading")
+METHODS = ("robust", "shading", "chromatic")
 # Variants of each published original (of 32): every 4th trains, two others are lit for tests.
 TRAIN_VARIANTS = tuple(range(0, 32, 4))
 TEST_VARIANTS = (5, 18)
@@ -85,11 +95,19 @@ def main() -> None:
         if kind in LIGHTING
         for level in levels
     ]
+    arguments = sys.argv[1:]
+    methods = METHODS
+    if "--methods" in arguments:
+        methods = tuple(arguments[arguments.index("--methods") + 1].split(","))
     images = _published(zip_path)
     keys = sorted(images)
-    if "--cost" in sys.argv[1:]:
+    tests = [images[key] for key in keys if key[1] % 32 in TEST_VARIANTS]
+    if "--cost" in arguments:
         # The cost alone (the masks and accuracies do not depend on how fast they are made).
-        _cost(base, [images[key] for key in keys if key[1] % 32 in TEST_VARIANTS], seed)
+        _cost(base, tests, seed, methods)
+        return
+    if "--calibrate" in arguments:
+        _calibrate(base, tests)
         return
     labels = np.array([cls for cls, _ in keys])
     groups = np.array([cls * 100 + y // 32 for cls, y in keys])
@@ -106,7 +124,7 @@ def main() -> None:
     )
 
     results, clean_masks = {}, {}
-    for method in METHODS:
+    for method in methods:
         settings = with_method(base, method)
 
         def roi_hog(image, s=settings):
@@ -142,14 +160,17 @@ def main() -> None:
         return predicted[test_rows]
 
     print(
-        "\n| cell | mask IoU robust (mean / p10) | mask IoU shading | accuracy robust [95 %] "
-        "(not found) | accuracy shading [95 %] (not found) |"
+        "\n| cell | "
+        + " | ".join(f"mask IoU {m} (mean / p10)" for m in methods)
+        + " | "
+        + " | ".join(f"accuracy {m} [95 %] (not found)" for m in methods)
+        + " |"
     )
-    print("| --- | --- | --- | --- | --- |")
+    print("|" + " --- |" * (1 + 2 * len(methods)))
     for cell in [("clean", 0.0), *cells]:
         row = [f"{cell[0]} {cell[1]:g}" if cell[0] != "clean" else "clean"]
         accuracies = []
-        for method in METHODS:
+        for method in methods:
             features, ious = results[method][cell]
             row.append(f"{ious.mean():.3f} / {np.quantile(ious, 0.1):.3f}")
             predicted = scored(features)
@@ -160,16 +181,67 @@ def main() -> None:
                 f"({np.count_nonzero(predicted == NOT_FOUND)})"
             )
         print("| " + " | ".join(row + accuracies) + " |")
-    agreement = [_iou(clean_masks["shading"][r], clean_masks["robust"][r]) for r in test_rows]
-    print(
-        f"\nclean masks, shading against robust: IoU mean {np.mean(agreement):.3f}, "
-        f"p10 {np.quantile(agreement, 0.1):.3f}"
-    )
+    if "robust" in clean_masks:
+        for method in methods:
+            if method == "robust":
+                continue
+            agreement = [_iou(clean_masks[method][r], clean_masks["robust"][r]) for r in test_rows]
+            print(
+                f"\nclean masks, {method} against robust: IoU mean {np.mean(agreement):.3f}, "
+                f"p10 {np.quantile(agreement, 0.1):.3f}"
+            )
 
-    _cost(base, [images[keys[r]] for r in test_rows], seed)
+    _cost(base, tests, seed, methods)
 
 
-def _cost(base: ChainSettings, images: list[np.ndarray], seed: int) -> None:
+def _calibrate(base: ChainSettings, images: list[np.ndarray]) -> None:
+    # chromatic's parameters, read off clean pictures (never a lit one, never an accuracy).
+    settings = with_method(base, "chromatic")
+    bg = settings.background
+    robust = [locate(image, None, with_method(base, "robust")).mask > 0 for image in images]
+    distortions = []
+    for image in images:
+        top, bottom, left, right = content_box(image)
+        picture = cv2.medianBlur(image[top:bottom, left:right], bg.denoise_px)
+        centre, spread = chroma_reference(picture, step_px=bg.fit_step_px)
+        distortions.append(chroma_distortion(picture, centre, spread))
+    print(f"{len(images)} clean test images, chromaticity against the pad's (robust sigmas):")
+    for sigmas in (3.0, 4.0, 5.0, 6.0, 8.0):
+        pad = np.mean([np.mean(d[~m] > sigmas) for d, m in zip(distortions, robust, strict=True)])
+        steel = np.mean([np.mean(d[m] > sigmas) for d, m in zip(distortions, robust, strict=True)])
+        print(f"  beyond {sigmas:g}: pad {pad:.4f}, robust mask {steel:.3f}")
+    for near_px in (2, 3, 4, 5, 6, 8):
+        evidence = background.ChromaEvidence(
+            np.zeros(2, np.float32), np.ones(2, np.float32), 0.0, bg.chroma_near_sigmas, near_px
+        )
+        removed = [
+            np.count_nonzero(m & (evidence.near(d) == 0)) / max(np.count_nonzero(m), 1)
+            for d, m in zip(distortions, robust, strict=True)
+        ]
+        print(
+            f"  robust mask beyond {near_px} px of evidence ({bg.chroma_near_sigmas:g} sigmas): "
+            f"mean {np.mean(removed):.4f}, p90 {np.quantile(removed, 0.9):.4f}"
+        )
+    gate = background.unexplained
+    background.unexplained = lambda *args, **kwargs: 1.0  # every picture relit
+    try:
+        for scale in (1.0, 1.5, 2.0, 2.5, 3.0, 4.0):
+            scaled = replace(settings, background=replace(bg, chroma_variance_scale=scale))
+            agreement = [
+                _iou(locate(image, None, scaled).mask, m)
+                for image, m in zip(images, robust, strict=True)
+            ]
+            print(
+                f"  variance scale {scale:g}: relit clean mask against robust's, IoU mean "
+                f"{np.mean(agreement):.3f}, p10 {np.quantile(agreement, 0.1):.3f}"
+            )
+    finally:
+        background.unexplained = gate
+
+
+def _cost(
+    base: ChainSettings, images: list[np.ndarray], seed: int, methods: tuple[str, ...]
+) -> None:
     # On clean images (``shading`` keeps the robust model after its test) and under a hard
     # shadow of darkening 0.4 (``shading`` relights).
     clean = images[:COST_IMAGES]
@@ -177,7 +249,7 @@ def _cost(base: ChainSettings, images: list[np.ndarray], seed: int) -> None:
     shadowed = [shadow(image, row) for row, image in enumerate(clean)]
     for name, batch in (("clean", clean), ("shadowed (hard 0.4)", shadowed)):
         cost = {}
-        for method in METHODS:
+        for method in ("robust", *(m for m in methods if m != "robust")):
             settings = with_method(base, method)
             passes = []
             for _ in range(REPEATS):
@@ -188,8 +260,9 @@ def _cost(base: ChainSettings, images: list[np.ndarray], seed: int) -> None:
             cost[method] = 1e3 * statistics.median(passes)
         print(
             f"cost per image (model + locate + ROI-HOG, {len(batch)} {name} images, one core): "
-            f"robust {cost['robust']:.2f} ms, shading {cost['shading']:.2f} ms, "
-            f"ratio {cost['shading'] / cost['robust']:.2f}"
+            + ", ".join(
+                f"{m} {ms:.2f} ms (ratio {ms / cost['robust']:.2f})" for m, ms in cost.items()
+            )
         )
 
 

@@ -49,17 +49,25 @@ background:
   shading_min_fraction: 0.2
   # chromatic only (on the pictures shading relights; the others are robust): chromaticity
   # (log B/G, log R/G), which a cast shadow leaves unchanged, in robust standard deviations of
-  # the pad's own. Beyond `chroma_exclude_sigmas` a pixel is inpainted out of the light's
+  # the pad's own. Beyond `chroma_exclude_sigmas` a pixel is left out of the light's
   # median (the steel must not tip it); a relit foreground pixel must lie within
   # `chroma_near_px` of a pixel beyond `chroma_near_sigmas` (a relit strip of the pad's
-  # chromaticity along a misjudged light edge is no instrument). Set on CLEAN pictures only
-  # (bench/bench_lighting.py, never on an accuracy): the bound removes at most 1 % of the
-  # robust mask of a clean picture, and `chroma_variance_scale` (relit variance over the
-  # relit pad's spread) makes a clean picture, relit, give the robust mask.
+  # chromaticity along a misjudged light edge is no instrument). Read off the 200 CLEAN test
+  # images of `python bench/bench_lighting.py --calibrate` (never a lit image, never an
+  # accuracy): beyond 6 sigmas lie 0.6 % of the pad (5: 1.1 %) and 74 % of the robust mask,
+  # so at most 1 % of the pad is left out; the bound (3 sigmas, the fit's outlier bound; 96 %
+  # of the robust mask beyond it) at 4 px removes 0.7 % of a clean robust mask (3 px: 1.0 %);
+  # `chroma_variance_scale` (relit variance over the relit pad's spread) 1.5 makes a clean
+  # picture, relit, closest to its robust mask (IoU 0.907, p10 0.856; 1: 0.902 / 0.833,
+  # 2: 0.905 / 0.823, 3: 0.875 / 0.744).
   chroma_exclude_sigmas: 6.0
   chroma_near_sigmas: 3.0
   chroma_near_px: 4
-  chroma_variance_scale: 2.0
+  chroma_variance_scale: 1.5
+  # chromatic: a picture not relit whose quadratic field's darkest grey is below this fraction
+  # of its brightest is divided by the field (a strong gradient of the lamp). The 200 clean test
+  # images of the bench: at least 0.927 (5th percentile 0.942); 0.85 leaves every one as it is.
+  chroma_flat_ratio: 0.85
   # MOG2 varThreshold (squared Mahalanobis distance). OpenCV's default 16 keeps the pad's
   # wrinkles in darkened (PCA-lit) images; 45 was chosen by eye on a dozen hard images (dark,
   # overexposed, steel rings), never on accuracy.
@@ -125,9 +133,11 @@ bootstrap:
 # background `candidates` method and for the one chosen per outer fold by `inner_folds`-fold
 # grouped CV of its training folds (the first candidate wins ties). `ring` (the earlier default)
 # left the candidates when the lighting cells came: every candidate costs the whole grid, and the stage's
-# budget (4 min) holds two; its last table is in the README.
+# budget (4 min) holds two; its last table is in the README. `shading` left them when
+# `chromatic` came (the same gate and relighting, with chromatic evidence); its last table is
+# in docs/recognition.md.
 robustness:
-  candidates: [robust, shading]
+  candidates: [robust, chromatic]
   # Variants per original perturbed (a seeded draw of its 32): 200 images per cell.
   images_per_original: 2
   inner_folds: 3

@@ -25,7 +25,8 @@ RING = BackgroundSettings(
     chroma_exclude_sigmas=6.0,
     chroma_near_sigmas=3.0,
     chroma_near_px=4,
-    chroma_variance_scale=2.0,
+    chroma_variance_scale=1.5,
+    chroma_flat_ratio=0.85,
     var_threshold=30,
     smooth_px=3,
 )

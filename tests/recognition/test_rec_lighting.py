@@ -5,7 +5,7 @@ import dataclasses
 import cv2
 import numpy as np
 import pytest
-from conftest import PAD_BGR, instrument_mask, pad_image
+from conftest import PAD_BGR, STEEL_BGR, instrument_mask, pad_image
 
 from rsn.recognition.background import (
     fit_pad,
@@ -13,7 +13,15 @@ from rsn.recognition.background import (
     fit_pad_scene,
     foreground_mask,
 )
-from rsn.recognition.pad_fit import RELIT_LEVEL, pad_light, relit, robust_pad_frame, unexplained
+from rsn.recognition.pad_fit import (
+    RELIT_LEVEL,
+    chroma_distortion,
+    chroma_reference,
+    pad_light,
+    relit,
+    robust_pad_frame,
+    unexplained,
+)
 from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
 from rsn.recognition.settings import BackgroundSettings
 
@@ -32,12 +40,14 @@ ROBUST = BackgroundSettings(
     chroma_exclude_sigmas=6.0,
     chroma_near_sigmas=3.0,
     chroma_near_px=4,
-    chroma_variance_scale=2.0,
+    chroma_variance_scale=1.5,
+    chroma_flat_ratio=0.85,
     var_threshold=45,
     # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
     smooth_px=3,
 )
 SHADING = dataclasses.replace(ROBUST, method="shading")
+CHROMATIC = dataclasses.replace(ROBUST, method="chromatic")
 
 
 def _iou(mask, truth):
@@ -221,3 +231,108 @@ def test_relighting_is_unmoved_by_a_warmer_lamp():
     model, lit = fit_pad_foreground(warm, SHADING)
     assert model.shading is not None
     assert _iou(lit, clean) >= 0.9
+
+
+# --- the chromatic foreground ------------------------------------------------------------------
+
+
+def _soft_band(image, *, rows, darkening, sigma_px):
+    # A band of shadow over `rows`, its edges Gaussian penumbras of `sigma_px`.
+    band = np.zeros(image.shape[:2], np.float32)
+    band[rows] = 1.0
+    cover = cv2.GaussianBlur(band, (0, 0), sigmaX=sigma_px)
+    return np.clip(np.rint(image * (1 - darkening * cover)[..., None]), 0, 255).astype(np.uint8)
+
+
+def test_a_shadow_keeps_the_pads_chromaticity_and_the_steel_stands_apart():
+    # A shadow multiplies B, G and R by one gain: the shadowed pad's chromaticity is the lit
+    # pad's (both within the noise: 99th percentile below 4 robust sigmas), the steel's lies
+    # ~10 sigmas away on either side of the edge (log B/G: 0.056 on the pad, -0.082 on it).
+    image = pad_image(236, 300, 2, angle_deg=20, seed=3)
+    truth = instrument_mask(236, 300, 2, angle_deg=20) > 0
+    shadowed = _shadowed(image, darkening=0.5, columns=slice(150, None))
+    centre, spread = chroma_reference(shadowed, step_px=4)
+    assert centre[0] == pytest.approx(np.log((PAD_BGR[0] + 1) / (PAD_BGR[1] + 1)), abs=0.01)
+    distortion = chroma_distortion(shadowed, centre, spread)
+    assert distortion.shape == truth.shape and distortion.dtype == np.float32
+    lit = np.zeros(truth.shape, bool)
+    lit[:, :150] = True
+    for side in (lit, ~lit):
+        assert np.quantile(distortion[~truth & side], 0.99) < 4
+        assert np.quantile(distortion[truth & side], 0.05) > 8
+
+
+def test_the_pads_light_leaves_the_excluded_steel_out_of_its_median():
+    # A steel bar along a shadow edge, on the lit side: in a window over the edge the bar and
+    # the shadow outnumber the lit pad, so the median takes the bar's grey for the light
+    # (relit, the bar would be pad). Left out, the light there is the lit pad's, exactly.
+    image = _shadowed(_flat(), darkening=0.5, columns=slice(100, None))
+    bar = np.zeros(image.shape[:2], np.uint8)
+    bar[:, 84:96] = 255
+    image[bar > 0] = STEEL_BGR
+    tipped = pad_light(image, window_px=41, scale=4)
+    light = pad_light(image, window_px=41, scale=4, exclude=bar)
+    # Shrunk columns 21-23 are the bar's (84-95 px), 25 on the shadow's. The checkerboard
+    # balances each window to a pixel: at column 23, next to the edge, every other row the
+    # shadow wins by one.
+    assert (tipped[:, 22:24, 0] == STEEL_BGR[0]).all()
+    assert (light[:, :23] == PAD_BGR).all()
+    assert np.isin(light[:, 23, 0], [PAD_BGR[0], np.rint(0.5 * PAD_BGR[0])]).all()
+    assert np.abs(light[:, 26:].astype(int) - np.rint(0.5 * np.asarray(PAD_BGR))).max() <= 1
+
+
+@pytest.mark.parametrize(("kind", "angle_deg"), [(2, 20.0), (1, -15.0), (0, 40.0)])
+def test_the_chromatic_mask_survives_a_hard_shadow_half_plane_across_a_grey_bar(kind, angle_deg):
+    # The same scene as the shading test: the chromatic mask is the known instrument (above
+    # shading's bound), the quadratic field's outlines the shadow.
+    height, width = 236, 300
+    image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
+    truth = instrument_mask(height, width, kind, angle_deg=angle_deg)
+    shadowed = _shadowed(image, darkening=0.5, columns=slice(165, None))
+    _, new = fit_pad_foreground(shadowed, CHROMATIC)
+    _, old = fit_pad_foreground(shadowed, ROBUST)
+    assert _iou(new, truth) >= 0.93
+    assert _iou(old, truth) < 0.2
+
+
+def test_the_chromatic_mask_survives_a_shadow_edge_along_the_shaft():
+    # shading's known failure: a shadow edge along the shaft within half a median window
+    # (rows up to 100; the shaft runs over rows ~98-138): the steel tips the lit side's
+    # median, a sliver of relit pad joins the mask. Left out of the median, it does not.
+    image = pad_image(236, 300, 1, angle_deg=-15, seed=6)
+    truth = instrument_mask(236, 300, 1, angle_deg=-15)
+    shadowed = _shadowed(image, darkening=0.5, rows=slice(None, 100))
+    assert _iou(fit_pad_foreground(shadowed, SHADING)[1], truth) < 0.75
+    assert _iou(fit_pad_foreground(shadowed, CHROMATIC)[1], truth) >= 0.85
+
+
+def test_the_chromatic_mask_drops_the_strips_of_a_wide_penumbra():
+    # A 50 px band of shadow with 10 px penumbras, away from the instrument: the median rounds
+    # the band's profile, and the relit pad along both edges is a bright or dark strip of the
+    # pad's own chromaticity. shading keeps the strips (IoU ~0.24), chromatic drops them.
+    center = (150, 60)
+    image = pad_image(236, 300, 2, angle_deg=0, seed=8, center=center)
+    truth = instrument_mask(236, 300, 2, angle_deg=0, center=center)
+    band = _soft_band(image, rows=slice(130, 180), darkening=0.6, sigma_px=10)
+    assert fit_pad(band, CHROMATIC).chroma is not None
+    assert _iou(fit_pad_foreground(band, SHADING)[1], truth) < 0.5
+    assert _iou(fit_pad_foreground(band, CHROMATIC)[1], truth) >= 0.95
+
+
+def test_the_chromatic_model_is_robust_unless_the_light_has_a_shadow():
+    # A clean picture keeps the robust model: the same mask, bit for bit (the clean images,
+    # hence the trained model, are untouched). A shadowed one gets the chromatic model, which
+    # relights and bounds every frame it is given: the same mask as the fit's own.
+    image = pad_image(236, 300, 3, angle_deg=25, seed=9)
+    clean = fit_pad(image, CHROMATIC)
+    assert clean.shading is None and clean.chroma is None
+    assert np.array_equal(
+        fit_pad_foreground(image, CHROMATIC)[1], fit_pad_foreground(image, ROBUST)[1]
+    )
+    shadowed = _shadowed(image, darkening=0.4, columns=slice(None, 120))
+    model = fit_pad(shadowed, CHROMATIC)
+    assert model.shading == (41, 4) and model.chroma is not None
+    mask = foreground_mask(model, shadowed, smooth_px=CHROMATIC.smooth_px)
+    assert np.array_equal(mask, fit_pad_foreground(shadowed, CHROMATIC)[1])
+    truth = instrument_mask(236, 300, 3, angle_deg=25)
+    assert _iou(mask, truth) >= 0.9

@@ -68,7 +68,7 @@ def test_stages_end_to_end(stage_config, tiny_store, tmp_path):
     recognize_robustness.run(cfg("recognize_robustness"))
     robustness = json.loads((reports / "robustness.json").read_text())
     assert robustness["images"] == 20 and robustness["groups"] == 20  # 1 per original
-    assert set(robustness["methods"]) == {"robust", "shading"}
+    assert set(robustness["methods"]) == {"robust", "chromatic"}
     assert len(robustness["chosen"]["per_fold"]) == 2
     grid = cfg("recognize_robustness").recognition.robustness.perturbations
     for table in (*robustness["methods"].values(), robustness["chosen"]):

@@ -44,8 +44,8 @@ Four methods (``recognition.background.method``):
     or grey on the bluish pad, departs from it
     (:func:`~rsn.recognition.pad_fit.chroma_distortion`, in robust standard deviations of
     the pad's own chromaticity, :func:`~rsn.recognition.pad_fit.chroma_reference`). It is
-    used twice. (1) The light: pixels beyond ``chroma_exclude_sigmas`` are inpainted out of
-    the picture before the light's median, so the instrument's dark steel no longer tips the
+    used twice. (1) The light: pixels beyond ``chroma_exclude_sigmas`` are left out of the
+    light's median, so the instrument's dark steel no longer tips the
     light of a window near a shadow edge (the relit steel came out pad-bright there, and the
     mask lost it). (2) The mask: a relit pixel is foreground only within ``chroma_near_px``
     of chromatic evidence (beyond ``chroma_near_sigmas``, opened by a 3 px square against
@@ -56,6 +56,11 @@ Four methods (``recognition.background.method``):
     more than the same steel under the ``robust`` model (the relit pad is flatter, its
     spread smaller), so the relit variance is ``chroma_variance_scale`` times its spread:
     set so that a clean picture relit gives ``robust``'s mask (``conf/recognition``).
+    A picture the smooth field explains but whose field is steep (its darkest point below
+    ``chroma_flat_ratio`` of its brightest: a strong gradient of the lamp, never a clean
+    picture of the data set) is FLATTENED: divided by that field, times ``RELIT_LEVEL``,
+    the model the grey pad with the robust variance in those units; the instrument is cut
+    from the flattened picture, so the dark side's steel keeps its contrast.
 """
 
 from __future__ import annotations
@@ -94,7 +99,7 @@ class ChromaEvidence:
         The pad's chromaticity and its robust standard deviation
         (:func:`~rsn.recognition.pad_fit.chroma_reference`).
     exclude_sigmas : float
-        Pixels farther than this are inpainted out before the light's median.
+        Pixels farther than this are left out of the light's median.
     near_sigmas : float
         Pixels farther than this are chromatic evidence of the instrument.
     near_px : int
@@ -143,6 +148,9 @@ class PadModel:
     chroma : ChromaEvidence or None
         ``chromatic`` on a relit picture: the light and the mask use the chromaticity
         (module docstring); None otherwise.
+    flat : (h, w, 3) uint8 or None
+        ``chromatic`` on a steep smooth field: the field every image is divided by before it
+        meets the model (module docstring); None otherwise.
     """
 
     frame: np.ndarray
@@ -152,6 +160,7 @@ class PadModel:
     denoise_px: int
     shading: tuple[int, int] | None = None
     chroma: ChromaEvidence | None = None
+    flat: np.ndarray | None = None
 
     def picture(self, image: np.ndarray) -> np.ndarray:
         """The part of `image` inside :attr:`box`."""
@@ -209,7 +218,8 @@ def fit_pad_scene(
     """
     model, picture, near = _fitted_near(image, settings)
     mask = _foreground(model, picture, settings.smooth_px, near)
-    return model, mask, picture if model.shading is not None else model.picture(image)
+    relit_scene = model.shading is not None or model.flat is not None
+    return model, mask, picture if relit_scene else model.picture(image)
 
 
 def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
@@ -223,7 +233,7 @@ def _fitted_near(
     # ``chromatic`` mask's bound (ChromaEvidence.near; None: no bound).
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
-    shading, chroma, near = None, None, None
+    shading, chroma, near, flat = None, None, None, None
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
         picture = image
@@ -251,9 +261,7 @@ def _fitted_near(
                 shading = (settings.shading_window_px, settings.shading_scale)
                 scale = 1.0
                 if settings.method == "chromatic":
-                    centre, chroma_spread = chroma_reference(
-                        picture, step_px=settings.fit_step_px
-                    )
+                    centre, chroma_spread = chroma_reference(picture, step_px=settings.fit_step_px)
                     chroma = ChromaEvidence(
                         centre=centre,
                         spread=chroma_spread,
@@ -280,6 +288,15 @@ def _fitted_near(
                     np.abs(grid.astype(np.float32) - RELIT_LEVEL), axis=0
                 )
                 variance = scale * float(np.mean(spread**2))
+            elif settings.method == "chromatic" and _darkest_to_brightest(frame) < (
+                settings.chroma_flat_ratio
+            ):
+                flat = frame
+                level = float(np.median(frame))
+                picture = _flattened(picture, flat)
+                frame = np.full_like(picture, int(RELIT_LEVEL))
+                # The robust spread about the field, in the flattened picture's units.
+                variance *= (RELIT_LEVEL / max(level, 1.0)) ** 2
     variance = float(np.clip(variance, _VAR_MIN, _VAR_MAX))
     subtractor = cv2.createBackgroundSubtractorMOG2(
         history=1, varThreshold=settings.var_threshold, detectShadows=False
@@ -297,6 +314,7 @@ def _fitted_near(
         denoise_px=size,
         shading=shading,
         chroma=chroma,
+        flat=flat,
     )
     return model, picture, near
 
@@ -331,6 +349,9 @@ def foreground_scene(
     if picture.shape != model.frame.shape:
         raise ValueError(f"image {image.shape} does not fit the pad model {model.frame.shape}")
     denoised = _denoised(picture, model.denoise_px)
+    if model.flat is not None:
+        denoised = _flattened(denoised, model.flat)
+        return _foreground(model, denoised, smooth_px), denoised
     if model.shading is None:
         return _foreground(model, denoised, smooth_px), picture
     if model.chroma is None:
@@ -365,6 +386,17 @@ def _foreground(
 def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
     window_px, scale = shading
     return relit(picture, pad_light(picture, window_px=window_px, scale=scale))
+
+
+def _darkest_to_brightest(frame: np.ndarray) -> float:
+    # The smooth field's darkest grey over its brightest (1: flat).
+    grey = frame.astype(np.float32).mean(axis=2)
+    return float(grey.min() / max(float(grey.max()), 1.0))
+
+
+def _flattened(picture: np.ndarray, field: np.ndarray) -> np.ndarray:
+    # The picture under the field's light made uniform: divided by it, times RELIT_LEVEL.
+    return cv2.divide(picture, np.maximum(field, 1), scale=RELIT_LEVEL)
 
 
 def _denoised(image: np.ndarray, size: int) -> np.ndarray:

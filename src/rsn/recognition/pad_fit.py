@@ -12,7 +12,7 @@ Two reconstructions of the pad's illumination as a quadratic field per channel:
 A smooth field cannot follow a cast shadow's edge. :func:`pad_light` is a piecewise one: a
 large median filter of the image, which keeps a straight step or ramp of the light where it
 is (the median of a step is the step) and drops the thin instrument (a minority of every
-window it lies in; or inpainted away first, where its colour gives it away); :func:`unexplained`
+window it lies in; or left out of it, where its colour gives it away); :func:`unexplained`
 measures how much of it the smooth field misses, and :func:`relit` divides the image by it.
 :func:`chroma_reference` and :func:`chroma_distortion` measure a pixel's chromaticity against
 the pad's, which no shadow changes.
@@ -36,9 +36,6 @@ _MAD_TO_SIGMA = 1.4826
 # The relit pad's grey (:func:`relit`): near the real pad's (210-225 in the data set), and
 # below 255 so that steel up to 1.27 times as bright as the pad is not clipped.
 RELIT_LEVEL = 200.0
-# pad_light's inpainting radius (px of the shrunk image): the instrument, at most ~15 px wide,
-# is at most 4 px wide there.
-_INPAINT_RADIUS_PX = 3
 
 
 def empty_pad_frame(image: np.ndarray, *, ring_px: int, inset_px: int) -> tuple[np.ndarray, float]:
@@ -151,9 +148,10 @@ def pad_light(
         `scale` squared.
     exclude : (H, W) uint8 or bool, optional, keyword-only
         Pixels known not to be pad (nonzero; the instrument by its colour,
-        :func:`chroma_distortion`): on the shrunk image every pixel they touch, grown by one, is
-        inpainted from the pad around it (OpenCV's Telea) before the median, so the
-        instrument's dark steel no longer tips the median of a window near a shadow edge.
+        :func:`chroma_distortion`): left out of the median (the shrunk pixels at least half
+        theirs), so the instrument's dark steel no longer tips the median of a window near a
+        shadow edge. Left out means a checkerboard of 0 and 255 in their place (half below,
+        half above any pad value), which leaves the median of the pad pixels.
 
     Returns
     -------
@@ -170,11 +168,14 @@ def pad_light(
     size = (max(width // scale, 1), max(height // scale, 1))
     small = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
     if exclude is not None:
+        # A median over the pad's pixels only: each shrunk pixel at least half excluded is
+        # set to 0 or 255 in a checkerboard, as many below every pad value as above it, so
+        # the window's median is (to a pixel either way) the median of its pad pixels.
         touched = cv2.resize((exclude > 0).astype(np.uint8), size, interpolation=cv2.INTER_AREA)
-        touched = cv2.dilate((touched > 0).astype(np.uint8), np.ones((3, 3), np.uint8))
-        # All of it excluded leaves nothing to inpaint from: the median as it is.
-        if touched.any() and not touched.all():
-            small = cv2.inpaint(small, touched, _INPAINT_RADIUS_PX, cv2.INPAINT_TELEA)
+        ys, xs = np.nonzero(touched)
+        if len(ys):
+            small = small.copy()
+            small[ys, xs] = np.where((ys + xs) % 2 == 0, 0, 255).astype(np.uint8)[:, None]
     # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
     return cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
 

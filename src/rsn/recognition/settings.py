@@ -39,8 +39,8 @@ class BackgroundSettings:
     iterations : int
         The ``robust`` method's refits, each on the previous fit's inliers.
     denoise_px : int
-        The ``robust``, ``shading`` and ``chromatic`` methods pass the picture through a median filter of
-        this side first.
+        The ``robust``, ``shading`` and ``chromatic`` methods pass the picture through a
+        median filter of this side first.
     shading_window_px, shading_scale : int
         The ``shading`` method's light: a median of this side (px), computed on the picture
         shrunk by `shading_scale` (:func:`rsn.recognition.pad_fit.pad_light`).
@@ -50,12 +50,15 @@ class BackgroundSettings:
         ``chromatic`` uses the same light, test and relighting.
     chroma_exclude_sigmas, chroma_near_sigmas : float
         ``chromatic``: pixels whose chromaticity lies farther than this many robust standard
-        deviations from the pad's are inpainted out of the light's median / are evidence of
+        deviations from the pad's are left out of the light's median / are evidence of
         the instrument.
     chroma_near_px : int
         ``chromatic``: a relit foreground pixel lies within this distance (px) of evidence.
     chroma_variance_scale : float
         ``chromatic``: the relit model's variance is this times the relit pad's spread.
+    chroma_flat_ratio : float
+        ``chromatic``: a picture not relit whose smooth field's darkest grey is below this
+        fraction of its brightest is divided by the field (a strong gradient).
     var_threshold : float
         MOG2's squared Mahalanobis distance beyond which a pixel is foreground.
     smooth_px : int
@@ -77,6 +80,7 @@ class BackgroundSettings:
     chroma_near_sigmas: float
     chroma_near_px: int
     chroma_variance_scale: float
+    chroma_flat_ratio: float
     var_threshold: float
     smooth_px: int
 
@@ -101,6 +105,7 @@ class BackgroundSettings:
             chroma_near_sigmas=float,
             chroma_near_px=int,
             chroma_variance_scale=float,
+            chroma_flat_ratio=float,
             var_threshold=float,
             smooth_px=int,
         )

@@ -336,3 +336,21 @@ def test_the_chromatic_model_is_robust_unless_the_light_has_a_shadow():
     assert np.array_equal(mask, fit_pad_foreground(shadowed, CHROMATIC)[1])
     truth = instrument_mask(236, 300, 3, angle_deg=25)
     assert _iou(mask, truth) >= 0.9
+
+
+def test_the_chromatic_model_flattens_a_steep_gradient_and_nothing_clean():
+    # The light falling linearly from 1 to 0.4 across the pad: the quadratic field explains it
+    # (no shadow), its darkest point is 0.4 of its brightest (below chroma_flat_ratio 0.85),
+    # so the picture is divided by it: the pad is grey RELIT_LEVEL at both ends, the steel
+    # found as on the clean picture. A clean picture (the field within 6 % of flat) is not.
+    image = pad_image(236, 300, 2, angle_deg=-20, seed=11)
+    truth = instrument_mask(236, 300, 2, angle_deg=-20)
+    assert fit_pad(image, CHROMATIC).flat is None
+    ramp = np.linspace(1.0, 0.4, 300)[None, :, None]
+    lit = np.clip(np.rint(image * ramp), 0, 255).astype(np.uint8)
+    model, mask, scene = fit_pad_scene(lit, CHROMATIC)
+    assert model.flat is not None and model.shading is None
+    for end in (scene[:, :40], scene[:, -40:]):
+        assert np.median(end.reshape(-1, 3), axis=0) == pytest.approx([RELIT_LEVEL] * 3, abs=2)
+    assert _iou(mask, truth) >= 0.95
+    assert np.array_equal(mask, foreground_mask(model, lit, smooth_px=CHROMATIC.smooth_px))

@@ -64,6 +64,10 @@ background:
   chroma_near_sigmas: 3.0
   chroma_near_px: 4
   chroma_variance_scale: 1.5
+  # chromatic: outside the mask the relit picture the instrument is cut from is clipped to the
+  # relit grey +- this many of the model's standard deviations (a mis-relit strip of pad along a
+  # shadow edge must not enter R). 3, the fit's outlier bound (`outlier_sigmas`), not tuned.
+  chroma_clip_sigmas: 3.0
   # chromatic: a picture not relit whose quadratic field's darkest grey is below this fraction
   # of its brightest is divided by the field (a strong gradient of the lamp). The 200 clean test
   # images of the bench: at least 0.927 (5th percentile 0.942); 0.85 leaves every one as it is.

@@ -56,6 +56,13 @@ Four methods (``recognition.background.method``):
     more than the same steel under the ``robust`` model (the relit pad is flatter, its
     spread smaller), so the relit variance is ``chroma_variance_scale`` times its spread:
     set so that a clean picture relit gives ``robust``'s mask (``conf/recognition``).
+    Two more uses of the evidence fix the relit picture: steel pixels (beyond
+    ``chroma_near_sigmas``) take the plain bilinear light, not the edge-aware choice by a
+    pixel's own colour (right for the pad, but dark steel took the darker light and came out
+    pad-bright, lost to the mask and dimmed in ``R``); and outside the mask the scene is
+    clipped to the relit grey +- ``chroma_clip_sigmas`` of the model's spread, so a strip of
+    pad that a misjudged light edge relit too bright or too dark does not enter ``R``'s
+    gradients.
     A picture the smooth field explains but whose field is steep (its darkest point below
     ``chroma_flat_ratio`` of its brightest: a strong gradient of the lamp, never a clean
     picture of the data set) is FLATTENED: divided by that field, times ``RELIT_LEVEL``,
@@ -104,6 +111,9 @@ class ChromaEvidence:
         Pixels farther than this are chromatic evidence of the instrument.
     near_px : int
         A relit foreground pixel must lie this close (px) to chromatic evidence.
+    clip_sigmas : float
+        The scene's pad (outside the mask) is clipped to the relit grey +- this many of the
+        model's standard deviations.
     """
 
     centre: np.ndarray
@@ -111,6 +121,7 @@ class ChromaEvidence:
     exclude_sigmas: float
     near_sigmas: float
     near_px: int
+    clip_sigmas: float
 
     def distortion(self, picture: np.ndarray) -> np.ndarray:
         """(h, w) float32 :func:`~rsn.recognition.pad_fit.chroma_distortion` of `picture`."""
@@ -218,6 +229,8 @@ def fit_pad_scene(
     """
     model, picture, near = _fitted_near(image, settings)
     mask = _foreground(model, picture, settings.smooth_px, near)
+    if model.chroma is not None:
+        picture = _clip_pad(model, picture, mask)
     relit_scene = model.shading is not None or model.flat is not None
     return model, mask, picture if relit_scene else model.picture(image)
 
@@ -268,6 +281,7 @@ def _fitted_near(
                         exclude_sigmas=settings.chroma_exclude_sigmas,
                         near_sigmas=settings.chroma_near_sigmas,
                         near_px=settings.chroma_near_px,
+                        clip_sigmas=settings.chroma_clip_sigmas,
                     )
                     distortion = chroma.distortion(picture)
                     light = pad_light(
@@ -278,7 +292,9 @@ def _fitted_near(
                     )
                     near = chroma.near(distortion)
                     scale = settings.chroma_variance_scale
-                picture = relit(picture, light)
+                    picture = relit(picture, light, steel=distortion > chroma.near_sigmas)
+                else:
+                    picture = relit(picture, light)
                 # The relit pad is grey RELIT_LEVEL by construction; its spread about it
                 # (robust: the instrument is a minority), on the fit's grid.
                 frame = np.full_like(picture, int(RELIT_LEVEL))
@@ -365,8 +381,20 @@ def foreground_scene(
         scale=scale,
         exclude=distortion > model.chroma.exclude_sigmas,
     )
-    denoised = relit(denoised, light)
-    return _foreground(model, denoised, smooth_px, model.chroma.near(distortion)), denoised
+    denoised = relit(denoised, light, steel=distortion > model.chroma.near_sigmas)
+    mask = _foreground(model, denoised, smooth_px, model.chroma.near(distortion))
+    return mask, _clip_pad(model, denoised, mask)
+
+
+def _clip_pad(model: PadModel, scene: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    # ``chromatic``'s scene: outside the mask, the relit picture clipped to the relit pad's
+    # grey +- clip_sigmas of the model's spread (the pad's wrinkles kept, a mis-relit strip
+    # along a shadow edge flattened); the instrument as relit.
+    half = model.chroma.clip_sigmas * float(np.sqrt(model.variance))
+    low, high = int(np.floor(RELIT_LEVEL - half)), int(np.ceil(RELIT_LEVEL + half))
+    out = np.clip(scene, max(low, 0), min(high, 255)).astype(np.uint8)
+    cv2.copyTo(scene, mask, out)
+    return out
 
 
 def _foreground(

@@ -265,7 +265,7 @@ def _log_chroma(image: np.ndarray) -> np.ndarray:
     return logs[..., [0, 2]] - logs[..., 1:2]
 
 
-def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
+def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = None) -> np.ndarray:
     """`image` under uniform light: divided by the pad's `light`, times ``RELIT_LEVEL``.
 
     The relit image is ``RELIT_LEVEL * image / light`` per channel: the pad is grey
@@ -277,6 +277,9 @@ def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
     image : (H, W, 3) uint8
     light : (h, w, 3) uint8
         :func:`pad_light` of `image`, enlarged here edge-aware (below).
+    steel : (H, W) bool or uint8, optional, keyword-only
+        Pixels known to be steel (nonzero; by their chromaticity): they take the bilinear
+        light, never the edge-aware choice, which is made by a pixel's own colour.
 
     Returns
     -------
@@ -305,6 +308,10 @@ def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
     cv2.copyTo(candidates[1], cv2.compare(darker, bilinear, cv2.CMP_LT), light)
     nearest = cv2.min(bilinear, darker)
     cv2.copyTo(candidates[2], cv2.compare(lighter, nearest, cv2.CMP_LT), light)
+    if steel is not None:
+        # The nearest colour is the light's on the pad only: steel darker than the pad would
+        # take the darker light (and come out relit pad-bright), so it takes the bilinear one.
+        cv2.copyTo(candidates[0], (steel > 0).astype(np.uint8), light)
     return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
 
 

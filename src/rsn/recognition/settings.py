@@ -56,6 +56,9 @@ class BackgroundSettings:
         ``chromatic``: a relit foreground pixel lies within this distance (px) of evidence.
     chroma_variance_scale : float
         ``chromatic``: the relit model's variance is this times the relit pad's spread.
+    chroma_clip_sigmas : float
+        ``chromatic``: outside the mask, the relit scene is clipped to the relit grey +- this
+        many standard deviations of the model.
     chroma_flat_ratio : float
         ``chromatic``: a picture not relit whose smooth field's darkest grey is below this
         fraction of its brightest is divided by the field (a strong gradient).
@@ -80,6 +83,7 @@ class BackgroundSettings:
     chroma_near_sigmas: float
     chroma_near_px: int
     chroma_variance_scale: float
+    chroma_clip_sigmas: float
     chroma_flat_ratio: float
     var_threshold: float
     smooth_px: int
@@ -105,6 +109,7 @@ class BackgroundSettings:
             chroma_near_sigmas=float,
             chroma_near_px=int,
             chroma_variance_scale=float,
+            chroma_clip_sigmas=float,
             chroma_flat_ratio=float,
             var_threshold=float,
             smooth_px=int,

@@ -55,7 +55,7 @@ METHODS = ("robust", "shading", "chromatic")
 # Variants of each published original (of 32): every 4th trains, two others are lit for tests.
 TRAIN_VARIANTS = tuple(range(0, 32, 4))
 TEST_VARIANTS = (5, 18)
-REPEATS, COST_IMAGES = 3, 100
+REPEATS, COST_IMAGES = 5, 100
 
 
 def _published(zip_path: Path) -> dict[tuple[int, int], np.ndarray]:
@@ -248,18 +248,23 @@ def _cost(
     shadow = Perturbation("shadow_hard", 0.4, seed)
     shadowed = [shadow(image, row) for row, image in enumerate(clean)]
     for name, batch in (("clean", clean), ("shadowed (hard 0.4)", shadowed)):
-        cost = {}
-        for method in ("robust", *(m for m in methods if m != "robust")):
-            settings = with_method(base, method)
-            passes = []
-            for _ in range(REPEATS):
-                start = time.perf_counter()
-                for image in batch:
-                    describe(image, settings, features=("roi_hog",))
-                passes.append((time.perf_counter() - start) / len(batch))
-            cost[method] = 1e3 * statistics.median(passes)
+        order = ("robust", *(m for m in methods if m != "robust"))
+        settings = {method: with_method(base, method) for method in order}
+        passes = {method: [] for method in order}
+        for _ in range(REPEATS):
+            # Interleaved image by image, so a change of the machine's load meets every method.
+            spent = dict.fromkeys(order, 0.0)
+            for image in batch:
+                for method in order:
+                    start = time.perf_counter()
+                    describe(image, settings[method], features=("roi_hog",))
+                    spent[method] += time.perf_counter() - start
+            for method in order:
+                passes[method].append(spent[method] / len(batch))
+        cost = {method: 1e3 * statistics.median(passes[method]) for method in order}
         print(
-            f"cost per image (model + locate + ROI-HOG, {len(batch)} {name} images, one core): "
+            f"cost per image (model + locate + ROI-HOG, {len(batch)} {name} images, one core, "
+            f"interleaved): "
             + ", ".join(
                 f"{m} {ms:.2f} ms (ratio {ms / cost['robust']:.2f})" for m, ms in cost.items()
             )

@@ -417,8 +417,11 @@ def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
 
 
 def _darkest_to_brightest(frame: np.ndarray) -> float:
-    # The smooth field's darkest grey over its brightest (1: flat).
-    grey = frame.astype(np.float32).mean(axis=2)
+    # The smooth field's darkest grey over its brightest (1: flat), on every 4th pixel of each
+    # row and column and the last ones (a quadratic field varies little between them).
+    rows = np.r_[0 : frame.shape[0] : 4, frame.shape[0] - 1]
+    columns = np.r_[0 : frame.shape[1] : 4, frame.shape[1] - 1]
+    grey = frame[np.ix_(rows, columns)].astype(np.float32).mean(axis=2)
     return float(grey.min() / max(float(grey.max()), 1.0))
 
 

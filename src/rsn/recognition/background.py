@@ -80,7 +80,7 @@ import numpy as np
 from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
     chroma_distortion,
-    chroma_reference,
+    chroma_fit,
     content_box,
     empty_pad_frame,
     pad_light,
@@ -274,7 +274,9 @@ def _fitted_near(
                 shading = (settings.shading_window_px, settings.shading_scale)
                 scale = 1.0
                 if settings.method == "chromatic":
-                    centre, chroma_spread = chroma_reference(picture, step_px=settings.fit_step_px)
+                    centre, chroma_spread, distortion = chroma_fit(
+                        picture, step_px=settings.fit_step_px
+                    )
                     chroma = ChromaEvidence(
                         centre=centre,
                         spread=chroma_spread,
@@ -283,7 +285,6 @@ def _fitted_near(
                         near_px=settings.chroma_near_px,
                         clip_sigmas=settings.chroma_clip_sigmas,
                     )
-                    distortion = chroma.distortion(picture)
                     light = pad_light(
                         picture,
                         window_px=settings.shading_window_px,

@@ -228,8 +228,30 @@ def chroma_reference(image: np.ndarray, *, step_px: int) -> tuple[np.ndarray, np
     """
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    return _chroma_reference(_log_chroma(image), step_px)
+
+
+def chroma_fit(image: np.ndarray, *, step_px: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`chroma_reference` of `image` and :func:`chroma_distortion` of `image` against
+    it, from one table lookup of the picture (the same values as the two calls).
+
+    Returns
+    -------
+    centre, spread : (2,) float32
+    distortion : (H, W) float32
+    """
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    chroma = _log_chroma(image)
+    centre, spread = _chroma_reference(chroma, step_px)
+    return centre, spread, _chroma_distortion(chroma, centre, spread)
+
+
+def _chroma_reference(chroma: np.ndarray, step_px: int) -> tuple[np.ndarray, np.ndarray]:
+    # chroma_reference of a picture's (H, W, 2) _log_chroma (the caller keeps it for
+    # chroma_distortion: one table lookup of the picture, not two).
     offset = step_px // 2
-    grid = _log_chroma(image[offset::step_px, offset::step_px]).reshape(-1, 2)
+    grid = chroma[offset::step_px, offset::step_px].reshape(-1, 2)
     centre = np.median(grid, axis=0)
     spread = _MAD_TO_SIGMA * np.median(np.abs(grid - centre), axis=0)
     return centre.astype(np.float32), np.maximum(spread, 1e-3).astype(np.float32)
@@ -255,14 +277,24 @@ def chroma_distortion(image: np.ndarray, centre: np.ndarray, spread: np.ndarray)
     (H, W) float32
         The Euclidean norm of the standardised chromaticity difference (>= 0).
     """
-    standardised = (_log_chroma(image) - centre) / spread
-    return np.sqrt(np.einsum("...c,...c->...", standardised, standardised))
+    return _chroma_distortion(_log_chroma(image), centre, spread)
+
+
+def _chroma_distortion(chroma: np.ndarray, centre: np.ndarray, spread: np.ndarray) -> np.ndarray:
+    # chroma_distortion of a picture's (H, W, 2) _log_chroma.
+    first = (chroma[..., 0] - centre[0]) * (1.0 / spread[0])
+    second = (chroma[..., 1] - centre[1]) * (1.0 / spread[1])
+    return cv2.magnitude(first, second)
+
+
+# log(v + 1) of every grey level, for cv2.LUT (a table lookup costs a fifth of np.log).
+_LOG1P = np.log(np.arange(256, dtype=np.float32) + 1.0).reshape(1, 256)
 
 
 def _log_chroma(image: np.ndarray) -> np.ndarray:
     # (..., 2) float32: log((B + 1) / (G + 1)), log((R + 1) / (G + 1)).
-    logs = np.log(image.astype(np.float32) + 1.0)
-    return logs[..., [0, 2]] - logs[..., 1:2]
+    blue, green, red = cv2.split(cv2.LUT(np.ascontiguousarray(image), _LOG1P))
+    return cv2.merge([blue - green, red - green])
 
 
 def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = None) -> np.ndarray:

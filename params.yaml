@@ -468,6 +468,12 @@ recognition:
     shading_scale: 4
     shading_tolerance: 0.05
     shading_min_fraction: 0.2
+    chroma_exclude_sigmas: 6.0
+    chroma_near_sigmas: 3.0
+    chroma_near_px: 4
+    chroma_variance_scale: 1.5
+    chroma_clip_sigmas: 3.0
+    chroma_flat_ratio: 0.85
     var_threshold: 45
     smooth_px: 7
   roi:
@@ -514,7 +520,7 @@ recognition:
   robustness:
     candidates:
     - robust
-    - shading
+    - chromatic
     images_per_original: 2
     inner_folds: 3
     perturbations:

@@ -12,8 +12,10 @@ Two reconstructions of the pad's illumination as a quadratic field per channel:
 A smooth field cannot follow a cast shadow's edge. :func:`pad_light` is a piecewise one: a
 large median filter of the image, which keeps a straight step or ramp of the light where it
 is (the median of a step is the step) and drops the thin instrument (a minority of every
-window it lies in); :func:`unexplained` measures how much of it the smooth field misses, and
-:func:`relit` divides the image by it.
+window it lies in; or left out of it, where its colour gives it away); :func:`unexplained`
+measures how much of it the smooth field misses, and :func:`relit` divides the image by it.
+:func:`chroma_reference` and :func:`chroma_distortion` measure a pixel's chromaticity against
+the pad's, which no shadow changes.
 
 :func:`content_box` finds the rows and columns of padding at an image's border (a replicated
 border line or a flat fill), which carry no picture.
@@ -129,7 +131,9 @@ def robust_pad_frame(
     return _field(coefficients, width, height), _robust_variance(residual[inliers])
 
 
-def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
+def pad_light(
+    image: np.ndarray, *, window_px: int, scale: int, exclude: np.ndarray | None = None
+) -> np.ndarray:
     """The pad's light behind `image`, shadow edges kept: a `window_px` median, shrunk.
 
     Parameters
@@ -142,6 +146,12 @@ def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
     scale : int, keyword-only
         The median runs on the image shrunk by this factor (area-averaged): the cost falls by
         `scale` squared.
+    exclude : (H, W) uint8 or bool, optional, keyword-only
+        Pixels known not to be pad (nonzero; the instrument by its colour,
+        :func:`chroma_distortion`): left out of the median (the shrunk pixels at least half
+        theirs), so the instrument's dark steel no longer tips the median of a window near a
+        shadow edge. Left out means a checkerboard of 0 and 255 in their place (half below,
+        half above any pad value), which leaves the median of the pad pixels.
 
     Returns
     -------
@@ -155,9 +165,17 @@ def pad_light(image: np.ndarray, *, window_px: int, scale: int) -> np.ndarray:
             f"window_px={window_px}, scale={scale}: need scale >= 1 and window_px >= 3 * scale"
         )
     height, width = image.shape[:2]
-    small = cv2.resize(
-        image, (max(width // scale, 1), max(height // scale, 1)), interpolation=cv2.INTER_AREA
-    )
+    size = (max(width // scale, 1), max(height // scale, 1))
+    small = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
+    if exclude is not None:
+        # A median over the pad's pixels only: each shrunk pixel at least half excluded is
+        # set to 0 or 255 in a checkerboard, as many below every pad value as above it, so
+        # the window's median is (to a pixel either way) the median of its pad pixels.
+        touched = cv2.resize((exclude > 0).astype(np.uint8), size, interpolation=cv2.INTER_AREA)
+        ys, xs = np.nonzero(touched)
+        if len(ys):
+            small = small.copy()
+            small[ys, xs] = np.where((ys + xs) % 2 == 0, 0, 255).astype(np.uint8)[:, None]
     # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
     return cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
 
@@ -186,7 +204,100 @@ def unexplained(light: np.ndarray, frame: np.ndarray, *, tolerance: float) -> fl
     return float(np.mean(np.abs(ratio - 1.0).max(axis=2) > tolerance))
 
 
-def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
+def chroma_reference(image: np.ndarray, *, step_px: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pad's chromaticity and its robust spread, from a grid of `image`'s pixels.
+
+    Chromaticity is ``(log (B + 1) / (G + 1), log (R + 1) / (G + 1))``: a cast shadow, a
+    gradient or an exposure multiplies the three channels by one gain and leaves it unchanged.
+    The pad is the majority of the image, so the median is the pad's and the median absolute
+    deviation its wrinkles' and noise's.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR pad image (denoised).
+    step_px : int, keyword-only
+        Every `step_px`-th pixel of each row and column is read (as :func:`robust_pad_frame`).
+
+    Returns
+    -------
+    centre : (2,) float32
+        The pad's chromaticity.
+    spread : (2,) float32
+        Its robust standard deviation per coordinate (at least 1e-3).
+    """
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    return _chroma_reference(_log_chroma(image), step_px)
+
+
+def chroma_fit(image: np.ndarray, *, step_px: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`chroma_reference` of `image` and :func:`chroma_distortion` of `image` against
+    it, from one table lookup of the picture (the same values as the two calls).
+
+    Returns
+    -------
+    centre, spread : (2,) float32
+    distortion : (H, W) float32
+    """
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+        raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
+    chroma = _log_chroma(image)
+    centre, spread = _chroma_reference(chroma, step_px)
+    return centre, spread, _chroma_distortion(chroma, centre, spread)
+
+
+def _chroma_reference(chroma: np.ndarray, step_px: int) -> tuple[np.ndarray, np.ndarray]:
+    # chroma_reference of a picture's (H, W, 2) _log_chroma (the caller keeps it for
+    # chroma_distortion: one table lookup of the picture, not two).
+    offset = step_px // 2
+    grid = chroma[offset::step_px, offset::step_px].reshape(-1, 2)
+    centre = np.median(grid, axis=0)
+    spread = _MAD_TO_SIGMA * np.median(np.abs(grid - centre), axis=0)
+    return centre.astype(np.float32), np.maximum(spread, 1e-3).astype(np.float32)
+
+
+def chroma_distortion(image: np.ndarray, centre: np.ndarray, spread: np.ndarray) -> np.ndarray:
+    """How far each pixel's chromaticity lies from the pad's, in robust standard deviations.
+
+    A shadowed or unevenly lit pad keeps the pad's chromaticity (distortion of the order of
+    1); the instruments' yellowish or grey steel on the bluish pad does not. The distortion
+    cannot see a steel part of the pad's own hue, nor tell a shadow from dark steel: it is
+    evidence beside the brightness, not a mask.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        BGR image (denoised).
+    centre, spread : (2,) float32
+        :func:`chroma_reference`.
+
+    Returns
+    -------
+    (H, W) float32
+        The Euclidean norm of the standardised chromaticity difference (>= 0).
+    """
+    return _chroma_distortion(_log_chroma(image), centre, spread)
+
+
+def _chroma_distortion(chroma: np.ndarray, centre: np.ndarray, spread: np.ndarray) -> np.ndarray:
+    # chroma_distortion of a picture's (H, W, 2) _log_chroma.
+    first = (chroma[..., 0] - centre[0]) * (1.0 / spread[0])
+    second = (chroma[..., 1] - centre[1]) * (1.0 / spread[1])
+    return cv2.magnitude(first, second)
+
+
+# log(v + 1) of every grey level, for cv2.LUT (a table lookup costs a fifth of np.log).
+_LOG1P = np.log(np.arange(256, dtype=np.float32) + 1.0).reshape(1, 256)
+
+
+def _log_chroma(image: np.ndarray) -> np.ndarray:
+    # (..., 2) float32: log((B + 1) / (G + 1)), log((R + 1) / (G + 1)).
+    blue, green, red = cv2.split(cv2.LUT(np.ascontiguousarray(image), _LOG1P))
+    return cv2.merge([blue - green, red - green])
+
+
+def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = None) -> np.ndarray:
     """`image` under uniform light: divided by the pad's `light`, times ``RELIT_LEVEL``.
 
     The relit image is ``RELIT_LEVEL * image / light`` per channel: the pad is grey
@@ -198,6 +309,9 @@ def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
     image : (H, W, 3) uint8
     light : (h, w, 3) uint8
         :func:`pad_light` of `image`, enlarged here edge-aware (below).
+    steel : (H, W) bool or uint8, optional, keyword-only
+        Pixels known to be steel (nonzero; by their chromaticity): they take the bilinear
+        light, never the edge-aware choice, which is made by a pixel's own colour.
 
     Returns
     -------
@@ -226,6 +340,10 @@ def relit(image: np.ndarray, light: np.ndarray) -> np.ndarray:
     cv2.copyTo(candidates[1], cv2.compare(darker, bilinear, cv2.CMP_LT), light)
     nearest = cv2.min(bilinear, darker)
     cv2.copyTo(candidates[2], cv2.compare(lighter, nearest, cv2.CMP_LT), light)
+    if steel is not None:
+        # The nearest colour is the light's on the pad only: steel darker than the pad would
+        # take the darker light (and come out relit pad-bright), so it takes the bilinear one.
+        cv2.copyTo(candidates[0], (steel > 0).astype(np.uint8), light)
     return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
 
 

@@ -10,7 +10,7 @@ reconstruction uses nothing but the image's own colours, so it never sees the im
 aspect ratio. On the robot the model would be built once per pad, from a real empty frame;
 here it is built per image (``bench/bench_recognition.py`` times both).
 
-Three methods (``recognition.background.method``):
+Four methods (``recognition.background.method``):
 
 ``ring``
     The field fitted to a ring just inside the border
@@ -37,6 +37,37 @@ Three methods (``recognition.background.method``):
     shadow, its absolute contrast does not (the ``robust`` model's failure). A relit model
     relights every frame it is given by that frame's own light (on the robot the arm's
     shadow moves); the test is made once, when the model is fitted.
+``chromatic``
+    ``shading`` with shadow-invariant evidence, for the pictures ``shading`` relights (the
+    others keep the ``robust`` model, their masks bit-equal to it). A cast shadow multiplies
+    the three channels by one gain, so it keeps the pad's chromaticity; the steel, yellowish
+    or grey on the bluish pad, departs from it
+    (:func:`~rsn.recognition.pad_fit.chroma_distortion`, in robust standard deviations of
+    the pad's own chromaticity, :func:`~rsn.recognition.pad_fit.chroma_reference`). It is
+    used twice. (1) The light: pixels beyond ``chroma_exclude_sigmas`` are left out of the
+    light's median, so the instrument's dark steel no longer tips the
+    light of a window near a shadow edge (the relit steel came out pad-bright there, and the
+    mask lost it). (2) The mask: a relit pixel is foreground only within ``chroma_near_px``
+    of chromatic evidence (beyond ``chroma_near_sigmas``, opened by a 3 px square against
+    the pad's speckle): a light edge the median rounds (a wide penumbra, a narrow band) or
+    misplaces relights to a bright or dark strip of the pad's chromaticity, far from any
+    steel, and drops out; the steel's own outline, sharper in brightness than in JPEG's
+    half-resolution chromaticity, is kept from the relit picture. Relit steel stands out
+    more than the same steel under the ``robust`` model (the relit pad is flatter, its
+    spread smaller), so the relit variance is ``chroma_variance_scale`` times its spread:
+    set so that a clean picture relit gives ``robust``'s mask (``conf/recognition``).
+    Two more uses of the evidence fix the relit picture: steel pixels (beyond
+    ``chroma_near_sigmas``) take the plain bilinear light, not the edge-aware choice by a
+    pixel's own colour (right for the pad, but dark steel took the darker light and came out
+    pad-bright, lost to the mask and dimmed in ``R``); and outside the mask the scene is
+    clipped to the relit grey +- ``chroma_clip_sigmas`` of the model's spread, so a strip of
+    pad that a misjudged light edge relit too bright or too dark does not enter ``R``'s
+    gradients.
+    A picture the smooth field explains but whose field is steep (its darkest point below
+    ``chroma_flat_ratio`` of its brightest: a strong gradient of the lamp, never a clean
+    picture of the data set) is FLATTENED: divided by that field, times ``RELIT_LEVEL``,
+    the model the grey pad with the robust variance in those units; the instrument is cut
+    from the flattened picture, so the dark side's steel keeps its contrast.
 """
 
 from __future__ import annotations
@@ -48,6 +79,8 @@ import numpy as np
 
 from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
+    chroma_distortion,
+    chroma_fit,
     content_box,
     empty_pad_frame,
     pad_light,
@@ -61,6 +94,46 @@ from rsn.recognition.settings import BackgroundSettings
 _VAR_MIN, _VAR_MAX = 4.0, 75.0
 # Median absolute deviation to standard deviation, for Gaussian noise.
 _MAD_TO_SIGMA = 1.4826
+
+
+@dataclass(frozen=True)
+class ChromaEvidence:
+    """The ``chromatic`` method's shadow-invariant evidence (module docstring).
+
+    Attributes
+    ----------
+    centre, spread : (2,) float32
+        The pad's chromaticity and its robust standard deviation
+        (:func:`~rsn.recognition.pad_fit.chroma_reference`).
+    exclude_sigmas : float
+        Pixels farther than this are left out of the light's median.
+    near_sigmas : float
+        Pixels farther than this are chromatic evidence of the instrument.
+    near_px : int
+        A relit foreground pixel must lie this close (px) to chromatic evidence.
+    clip_sigmas : float
+        The scene's pad (outside the mask) is clipped to the relit grey +- this many of the
+        model's standard deviations.
+    """
+
+    centre: np.ndarray
+    spread: np.ndarray
+    exclude_sigmas: float
+    near_sigmas: float
+    near_px: int
+    clip_sigmas: float
+
+    def distortion(self, picture: np.ndarray) -> np.ndarray:
+        """(h, w) float32 :func:`~rsn.recognition.pad_fit.chroma_distortion` of `picture`."""
+        return chroma_distortion(picture, self.centre, self.spread)
+
+    def near(self, distortion: np.ndarray) -> np.ndarray:
+        """(h, w) uint8: 255 within :attr:`near_px` of chromatic evidence, 0 elsewhere."""
+        evidence = (distortion > self.near_sigmas).astype(np.uint8)
+        evidence = cv2.morphologyEx(evidence, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        side = 2 * self.near_px + 1
+        grown = cv2.dilate(evidence, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (side, side)))
+        return grown * np.uint8(255)
 
 
 @dataclass(frozen=True)
@@ -83,6 +156,12 @@ class PadModel:
         ``(window_px, scale)`` of :func:`~rsn.recognition.pad_fit.pad_light`: an image is
         relit by its own light before it meets the model (``shading``, fitted on a shadowed
         picture); None: as it is.
+    chroma : ChromaEvidence or None
+        ``chromatic`` on a relit picture: the light and the mask use the chromaticity
+        (module docstring); None otherwise.
+    flat : (h, w, 3) uint8 or None
+        ``chromatic`` on a steep smooth field: the field every image is divided by before it
+        meets the model (module docstring); None otherwise.
     """
 
     frame: np.ndarray
@@ -91,6 +170,8 @@ class PadModel:
     box: tuple[int, int, int, int]
     denoise_px: int
     shading: tuple[int, int] | None = None
+    chroma: ChromaEvidence | None = None
+    flat: np.ndarray | None = None
 
     def picture(self, image: np.ndarray) -> np.ndarray:
         """The part of `image` inside :attr:`box`."""
@@ -106,7 +187,7 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     image : (H, W, 3) uint8
         BGR pad image with an instrument (or the empty pad itself).
     settings : BackgroundSettings
-        ``method`` ``ring``, ``robust`` or ``shading`` (module docstring).
+        ``method`` ``ring``, ``robust``, ``shading`` or ``chromatic`` (module docstring).
 
     Returns
     -------
@@ -143,19 +224,29 @@ def fit_pad_scene(
     model : PadModel
     mask : (h, w) uint8
     scene : (h, w, 3) uint8
-        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``): the
-        instrument under uniform light, no shadow edge across its ROI.
+        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``,
+        ``chromatic``): the instrument under uniform light, no shadow edge across its ROI.
     """
-    model, picture = _fitted(image, settings)
-    mask = _foreground(model, picture, settings.smooth_px)
-    return model, mask, picture if model.shading is not None else model.picture(image)
+    model, picture, near = _fitted_near(image, settings)
+    mask = _foreground(model, picture, settings.smooth_px, near)
+    if model.chroma is not None:
+        picture = _clip_pad(model, picture, mask)
+    relit_scene = model.shading is not None or model.flat is not None
+    return model, mask, picture if relit_scene else model.picture(image)
 
 
 def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
-    # The model and the picture it learnt from, as the model sees images (denoised).
+    return _fitted_near(image, settings)[:2]
+
+
+def _fitted_near(
+    image: np.ndarray, settings: BackgroundSettings
+) -> tuple[PadModel, np.ndarray, np.ndarray | None]:
+    # The model, the picture it learnt from, as the model sees images (denoised), and the
+    # ``chromatic`` mask's bound (ChromaEvidence.near; None: no bound).
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
-    shading = None
+    shading, chroma, near, flat = None, None, None, None
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
         picture = image
@@ -172,7 +263,7 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
             outlier_sigmas=settings.outlier_sigmas,
             iterations=settings.iterations,
         )
-        if settings.method == "shading":
+        if settings.method in ("shading", "chromatic"):
             light = pad_light(
                 picture, window_px=settings.shading_window_px, scale=settings.shading_scale
             )
@@ -181,7 +272,30 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
             # it explains keeps the robust model, and every uniform-light result with it.
             if missed > settings.shading_min_fraction:
                 shading = (settings.shading_window_px, settings.shading_scale)
-                picture = relit(picture, light)
+                scale = 1.0
+                if settings.method == "chromatic":
+                    centre, chroma_spread, distortion = chroma_fit(
+                        picture, step_px=settings.fit_step_px
+                    )
+                    chroma = ChromaEvidence(
+                        centre=centre,
+                        spread=chroma_spread,
+                        exclude_sigmas=settings.chroma_exclude_sigmas,
+                        near_sigmas=settings.chroma_near_sigmas,
+                        near_px=settings.chroma_near_px,
+                        clip_sigmas=settings.chroma_clip_sigmas,
+                    )
+                    light = pad_light(
+                        picture,
+                        window_px=settings.shading_window_px,
+                        scale=settings.shading_scale,
+                        exclude=distortion > chroma.exclude_sigmas,
+                    )
+                    near = chroma.near(distortion)
+                    scale = settings.chroma_variance_scale
+                    picture = relit(picture, light, steel=distortion > chroma.near_sigmas)
+                else:
+                    picture = relit(picture, light)
                 # The relit pad is grey RELIT_LEVEL by construction; its spread about it
                 # (robust: the instrument is a minority), on the fit's grid.
                 frame = np.full_like(picture, int(RELIT_LEVEL))
@@ -190,7 +304,16 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
                 spread = _MAD_TO_SIGMA * np.median(
                     np.abs(grid.astype(np.float32) - RELIT_LEVEL), axis=0
                 )
-                variance = float(np.mean(spread**2))
+                variance = scale * float(np.mean(spread**2))
+            elif settings.method == "chromatic" and _darkest_to_brightest(frame) < (
+                settings.chroma_flat_ratio
+            ):
+                flat = frame
+                level = float(np.median(frame))
+                picture = _flattened(picture, flat)
+                frame = np.full_like(picture, int(RELIT_LEVEL))
+                # The robust spread about the field, in the flattened picture's units.
+                variance *= (RELIT_LEVEL / max(level, 1.0)) ** 2
     variance = float(np.clip(variance, _VAR_MIN, _VAR_MAX))
     subtractor = cv2.createBackgroundSubtractorMOG2(
         history=1, varThreshold=settings.var_threshold, detectShadows=False
@@ -207,8 +330,10 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, 
         box=box,
         denoise_px=size,
         shading=shading,
+        chroma=chroma,
+        flat=flat,
     )
-    return model, picture
+    return model, picture, near
 
 
 def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np.ndarray:
@@ -241,14 +366,45 @@ def foreground_scene(
     if picture.shape != model.frame.shape:
         raise ValueError(f"image {image.shape} does not fit the pad model {model.frame.shape}")
     denoised = _denoised(picture, model.denoise_px)
+    if model.flat is not None:
+        denoised = _flattened(denoised, model.flat)
+        return _foreground(model, denoised, smooth_px), denoised
     if model.shading is None:
         return _foreground(model, denoised, smooth_px), picture
-    denoised = _relit(denoised, model.shading)
-    return _foreground(model, denoised, smooth_px), denoised
+    if model.chroma is None:
+        denoised = _relit(denoised, model.shading)
+        return _foreground(model, denoised, smooth_px), denoised
+    window_px, scale = model.shading
+    distortion = model.chroma.distortion(denoised)
+    light = pad_light(
+        denoised,
+        window_px=window_px,
+        scale=scale,
+        exclude=distortion > model.chroma.exclude_sigmas,
+    )
+    denoised = relit(denoised, light, steel=distortion > model.chroma.near_sigmas)
+    mask = _foreground(model, denoised, smooth_px, model.chroma.near(distortion))
+    return mask, _clip_pad(model, denoised, mask)
 
 
-def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.ndarray:
+def _clip_pad(model: PadModel, scene: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    # ``chromatic``'s scene: outside the mask, the relit picture clipped to the relit pad's
+    # grey +- clip_sigmas of the model's spread (the pad's wrinkles kept, a mis-relit strip
+    # along a shadow edge flattened); the instrument as relit.
+    half = model.chroma.clip_sigmas * float(np.sqrt(model.variance))
+    low, high = int(np.floor(RELIT_LEVEL - half)), int(np.ceil(RELIT_LEVEL + half))
+    out = np.clip(scene, max(low, 0), min(high, 255)).astype(np.uint8)
+    cv2.copyTo(scene, mask, out)
+    return out
+
+
+def _foreground(
+    model: PadModel, denoised: np.ndarray, smooth_px: int, near: np.ndarray | None = None
+) -> np.ndarray:
     mask = model.subtractor.apply(denoised, learningRate=0.0)
+    if near is not None:
+        # ``chromatic``: relit brightness counts only near chromatic evidence.
+        mask = cv2.bitwise_and(mask, near)
     if smooth_px > 1:
         kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (smooth_px, smooth_px))
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
@@ -259,6 +415,20 @@ def _foreground(model: PadModel, denoised: np.ndarray, smooth_px: int) -> np.nda
 def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
     window_px, scale = shading
     return relit(picture, pad_light(picture, window_px=window_px, scale=scale))
+
+
+def _darkest_to_brightest(frame: np.ndarray) -> float:
+    # The smooth field's darkest grey over its brightest (1: flat), on every 4th pixel of each
+    # row and column and the last ones (a quadratic field varies little between them).
+    rows = np.r_[0 : frame.shape[0] : 4, frame.shape[0] - 1]
+    columns = np.r_[0 : frame.shape[1] : 4, frame.shape[1] - 1]
+    grey = frame[np.ix_(rows, columns)].astype(np.float32).mean(axis=2)
+    return float(grey.min() / max(float(grey.max()), 1.0))
+
+
+def _flattened(picture: np.ndarray, field: np.ndarray) -> np.ndarray:
+    # The picture under the field's light made uniform: divided by it, times RELIT_LEVEL.
+    return cv2.divide(picture, np.maximum(field, 1), scale=RELIT_LEVEL)
 
 
 def _denoised(image: np.ndarray, size: int) -> np.ndarray:

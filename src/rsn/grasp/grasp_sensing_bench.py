@@ -27,7 +27,12 @@ from omegaconf import DictConfig, OmegaConf
 
 from rsn.grasp.control import forces as fz
 from rsn.grasp.control.motions import Gains, Logger, servo_flush
-from rsn.grasp.control.sensor_calibration import add_plate, calibrate, probe, sensor_gains
+from rsn.grasp.control.sensor_calibration import (
+    add_plate,
+    calibrated_sensors,
+    probe,
+    sensor_gains,
+)
 from rsn.grasp.sim.end_effector import EndEffector
 from rsn.grasp.sim.geometry import VERTICAL, angle_between, axis_angle
 from rsn.grasp.sim.instruments import SHAPES, TYPES
@@ -162,14 +167,7 @@ def run(cfg: DictConfig) -> dict:
     """Stage entry: calibrate, run the bench, write ``paths.grasp_sensing_bench``."""
     grasp = OmegaConf.to_container(cfg.grasp, resolve=True)
     seed = int(cfg.seed)
-    params = RigParams.from_config(grasp["rig"])
-    calibration = calibrate(
-        params,
-        Gains.from_config(grasp["control"]),
-        sensor_gains(seed, params.sensor_gain_spread),
-        seed,
-        **grasp["calibration"],
-    )
+    _, calibration = calibrated_sensors(grasp, seed)
     table, counts = run_bench(
         grasp, seed, int(cfg.jobs), calibration, memo=cfg.paths.grasp_memo_sensing_bench
     )

@@ -42,11 +42,9 @@ from tqdm import tqdm
 from rsn.grasp.analysis.outcomes import STUDIES
 from rsn.grasp.analysis.sigma_ref import read_sigma_ref
 from rsn.grasp.analysis.traces import PROTOCOLS, write_trace
-from rsn.grasp.control.motions import Gains
-from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.control.sensor_calibration import calibrated_sensors
 from rsn.grasp.perception.depth_model import camera_settings
 from rsn.grasp.sim.instruments import TYPES
-from rsn.grasp.sim.world import RigParams
 from rsn.grasp.studies.paired_scene import SceneSpec, run_scene
 from rsn.io import atomic_path, write_json
 from rsn.memo import Memo
@@ -168,11 +166,7 @@ def run(cfg: DictConfig) -> dict:
     seed = int(cfg.seed)
     sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
     grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
-    params = RigParams.from_config(grasp["rig"])
-    gains = sensor_gains(seed, params.sensor_gain_spread)
-    calibration = calibrate(
-        params, Gains.from_config(grasp["control"]), gains, seed, **grasp["calibration"]
-    )
+    gains, calibration = calibrated_sensors(grasp, seed)
     memo = Memo(cfg.paths.grasp_memo_simulate, run_scene, packages=PACKAGES)
     units = scene_units(grasp, seed, calibration, gains, sigma_ref)
     start = time.perf_counter()

@@ -32,13 +32,12 @@ from tqdm import tqdm
 from rsn.grasp.analysis.sigma_ref import read_sigma_ref
 from rsn.grasp.analysis.traces import PROTOCOLS
 from rsn.grasp.analysis.tray_metrics import tray_metrics
-from rsn.grasp.control.motions import Gains
-from rsn.grasp.control.sensor_calibration import calibrate, sensor_gains
+from rsn.grasp.control.sensor_calibration import calibrated_sensors
 from rsn.grasp.figures.tray import remaining_figure, snapshot_figure
 from rsn.grasp.perception.depth_model import camera_settings
 from rsn.grasp.sim.full_tray import Tray, settled_tray
 from rsn.grasp.sim.instruments import mayo_set
-from rsn.grasp.sim.world import RigParams, rig_world
+from rsn.grasp.sim.world import rig_world
 from rsn.grasp.studies.tray_clearing import clear_tray
 from rsn.io import atomic_path, write_json
 from rsn.memo import Memo
@@ -85,11 +84,7 @@ def run(cfg: DictConfig) -> dict:
         log.warning("grasp_tray: protocols %s are not implemented here; not run", not_run)
     sigma_ref = read_sigma_ref(cfg.paths.grasp_sigma)
     grasp["camera"] = camera_settings(grasp["camera"], cfg.paths.grasp_depth_model)
-    params = RigParams.from_config(grasp["rig"])
-    gains = sensor_gains(seed, params.sensor_gain_spread)
-    calibration = calibrate(
-        params, Gains.from_config(grasp["control"]), gains, seed, **grasp["calibration"]
-    )
+    gains, calibration = calibrated_sensors(grasp, seed)
     start = time.perf_counter()
     jobs = int(cfg.jobs)
     folder = cfg.paths.grasp_memo_tray

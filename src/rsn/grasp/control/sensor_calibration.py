@@ -109,3 +109,20 @@ def calibrate(
         x, y = np.array(tangents).T
         tilt_gain = float((x @ y) / max(x @ x, 1e-12))
     return fz.Calibration(minimum, maximum, tilt_gain)
+
+
+def calibrated_sensors(grasp, seed: int) -> tuple[np.ndarray, fz.Calibration]:
+    """The rig's sensors as every study meets them: their fixed gains ``(4,)`` and calibration.
+
+    Parameters
+    ----------
+    grasp : mapping
+        The ``grasp`` config: ``rig`` (the gain spread), ``control`` (the guarded moves) and
+        ``calibration`` (:func:`calibrate`'s keyword options).
+    seed : int
+        The run's seed (the gains' and the calibration's noise streams).
+    """
+    params = RigParams.from_config(grasp["rig"])
+    gains = sensor_gains(seed, params.sensor_gain_spread)
+    control = Gains.from_config(grasp["control"])
+    return gains, calibrate(params, control, gains, seed, **grasp["calibration"])

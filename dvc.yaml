@@ -38,6 +38,10 @@ stages:
       # itself replaces it only with a new, verified copy (a failed download keeps the old one).
       - ${paths.raw}:
           persist: true
+      # The readers' dep (see conf/paths): persist, so that it stays with the dataset it vouches for.
+      - ${paths.raw_verified}:
+          cache: false
+          persist: true
 
   augment_segmentation:
     cmd: python stages/augment_segmentation.py --params params.yaml
@@ -49,7 +53,7 @@ stages:
       - src/rsn/augment/segmentation_set.py
       - src/rsn/imagestore.py
       - src/rsn/images.py
-      - ${paths.raw}
+      - ${paths.raw_verified}
     params:
       - augment.segmentation
     outs:
@@ -74,7 +78,7 @@ stages:
       - src/rsn/imagestore.py
       - src/rsn/seeding.py
       - src/rsn/images.py
-      - ${paths.raw}
+      - ${paths.raw_verified}
     params:
       - seed
       - augment.recognition
@@ -445,7 +449,7 @@ stages:
       - src/rsn/seeding.py
       - src/rsn/stats.py
       - ${paths.params_check}
-      - ${paths.raw}
+      - ${paths.raw_verified}
     params:
       - seed
       - grasp.depth_model

@@ -4,6 +4,7 @@ paths:
   manifest: manifest/surgical-instrument-dataset.sha256
   dataset_mirror: ../shared/datasets/Surgical-Instrument-Dataset-master.zip
   raw: data/raw
+  raw_verified: data/raw.verified.json
   params_check: reports/params_check.json
   augmented: data/augmented
   segmentation_set: data/augmented/segmentation

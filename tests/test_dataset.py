@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import stat
 import time
 import zipfile
@@ -13,6 +14,7 @@ import yaml
 from rsn.dataset import download
 from rsn.dataset.archive import MIRROR_ENV, DatasetError, fetch, resolve_sources, safe_extract
 from rsn.dataset.manifest import verify, write_manifest
+from rsn.io import sha256_of
 
 REPO = Path(__file__).resolve().parents[1]
 MANIFEST = REPO / "manifest/surgical-instrument-dataset.sha256"
@@ -143,11 +145,13 @@ def test_stage_run_leaves_verified_data_or_nothing(tmp_path: Path, stage_config)
     result = download.run(_cfg(stage_config, tmp_path, sources, manifest))
     assert result["metrics"]["files"] == 2 and result["source"] == str(archive)
     assert (tmp_path / "data/raw/x/y.txt").read_text() == "y"
+    token = json.loads((tmp_path / "data/raw.verified.json").read_text())
+    assert token == {"manifest_sha256": sha256_of(manifest), "files": 2}
 
     wrong = _zip(tmp_path / "wrong.zip", {"LICENSE": b"MIT", "x/y.txt": b"y"})
     with pytest.raises(DatasetError, match="checksum mismatch: LICENSE"):
         download.run(_cfg(stage_config, tmp_path, [str(wrong)], manifest))
-    assert sorted(p.name for p in (tmp_path / "data").iterdir()) == ["raw"]
+    assert sorted(p.name for p in (tmp_path / "data").iterdir()) == ["raw", "raw.verified.json"]
     assert (tmp_path / "data/raw/LICENSE").read_text() == "GPL"
 
 
@@ -171,4 +175,16 @@ def test_a_bit_flipped_archive_is_one_error_naming_the_member(tmp_path: Path, wh
 def test_the_dataset_survives_a_failed_forced_download() -> None:
     """``dvc repro -f download`` deletes a stage's outs before its command unless they persist."""
     stage = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]["download"]
-    assert stage["outs"] == [{"${paths.raw}": {"persist": True}}]
+    assert stage["outs"] == [
+        {"${paths.raw}": {"persist": True}},
+        {"${paths.raw_verified}": {"cache": False, "persist": True}},
+    ]
+
+
+def test_the_dataset_readers_depend_on_the_verified_token_not_the_folder() -> None:
+    stages = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]
+    readers = sorted(
+        name for name, stage in stages.items() if "${paths.raw_verified}" in stage.get("deps", [])
+    )
+    assert readers == ["augment_recognition", "augment_segmentation", "grasp_depth_model"]
+    assert not [name for name, stage in stages.items() if "${paths.raw}" in stage.get("deps", [])]

@@ -7,6 +7,10 @@ manifest: manifest/surgical-instrument-dataset.sha256
 # RSN_DATASET_MIRROR replaces it, null means no mirror (and RSN_DATASET_MIRROR is ignored too).
 dataset_mirror: ../shared/datasets/Surgical-Instrument-Dataset-master.zip
 raw: ${.data}/raw
+# download's token: the manifest's digest, written once every file of `raw` verified against it.
+# The stages that read the dataset depend on it, not on the folder, so DVC need not walk the
+# dataset's 5,425 files for each of them (download's own out still catches an edited file).
+raw_verified: ${.data}/raw.verified.json
 # check_params' token: every stage depends on it, so DVC checks the parameters first.
 params_check: ${.reports}/params_check.json
 # augment

@@ -62,6 +62,16 @@ def test_a_protocol_that_lifts_as_another_branches_from_it_in_the_same_scene():
     assert _branches(["arg"]) == [["arg"]] and _branches(["olg"]) == [["olg"]]
 
 
+def test_a_controller_without_an_approach_cannot_be_built():
+    from rsn.grasp.control import protocols
+
+    class Incomplete(protocols.Controller):
+        name = "incomplete"
+
+    with pytest.raises(TypeError, match="approach"):
+        Incomplete()
+
+
 def test_a_new_protocol_is_one_controller_class(rig_grasp, rig_calibration, monkeypatch):
     # A controller that never approaches: the magnet switches on at the standoff, touching
     # nothing, so the pick fails with no contact; everything else of the scene is as for RG.

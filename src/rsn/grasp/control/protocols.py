@@ -25,6 +25,7 @@ robot's log, may say) and in ``grasp.protocols``.
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
@@ -74,7 +75,7 @@ class Pick:
         return self.grasp["control"]
 
 
-class Controller:
+class Controller(ABC):
     """What a protocol does in a pick; the default is no step after the lift.
 
     ``lifts_as`` names the protocol this one is identical to up to the top of the lift (None:
@@ -85,13 +86,13 @@ class Controller:
     name: ClassVar[str]
     lifts_as: ClassVar[str | None] = None
 
+    @abstractmethod
     def approach(self, pick: Pick, *, standoff: float) -> tuple[int, bool]:
         """From `standoff` (m) off the aim to where the magnet is switched on.
 
         Returns ``(corrections, contact)``: the servo's turns and whether a contact was sensed
         (True for a controller that senses none).
         """
-        raise NotImplementedError
 
     def after_lift(self, pick: Pick, lifted: dict) -> tuple[dict, dict]:
         """At the top of the lift: ``(adaptive keys, lifted)`` (:data:`ADAPTIVE_KEYS`)."""

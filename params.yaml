@@ -474,6 +474,7 @@ recognition:
     chroma_near_px: 4
     chroma_variance_scale: 1.5
     chroma_clip_sigmas: 3.0
+    chroma_edge_tolerance: 0.1
     chroma_flat_ratio: 0.85
     var_threshold: 45
     smooth_px: 7

@@ -18,9 +18,18 @@ eleven duplicate pairs the stage merges are not merged here). For each backgroun
   images and under a hard shadow; ``--cost`` measures it alone.
 
 ``--methods a,b`` scores those methods only (``robust`` is always timed, the cost's base).
+``--fidelity`` measures, without a label, how close the lit chain comes to the clean one, per
+lighting cell and method: the lit mask's precision and recall against the clean image's mask, and
+the distance of the lit image's ROI-HOG from the clean image's, cut with the clean mask (the
+scene's share) and with its own (the chain's); ``clean relit`` is a clean picture relit with the
+gate forced open (relighting's own floor). The design choices of ``chromatic`` are read off it.
+``--decompose`` tells, per lighting cell and method, where the errors come from: the accuracy
+with the lit image's mask and scene (the chain as it is), with the clean image's mask and the lit
+scene (the relighting's share), and with the lit mask and the clean scene (the mask's share).
 ``--calibrate`` prints, on CLEAN images only, the statistics ``chromatic``'s parameters are
 read off (``conf/recognition/paper.yaml``): the share of the pad and of the robust mask beyond
-each chromatic bound, the share of the robust mask the nearness bound removes, and the IoU of a
+each chromatic bound, the share of a picture on an edge of its light at each tolerance, the
+share of the robust mask the nearness bound removes, and the IoU of a
 clean picture relit (the gate forced open) with its robust mask at each variance scale.
 """
 
@@ -31,6 +40,7 @@ import statistics
 import sys
 import time
 import zipfile
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -41,12 +51,21 @@ from threadpoolctl import threadpool_limits
 
 from rsn.dataset.archive import MIRROR_ENV
 from rsn.recognition import background
+from rsn.recognition.background import fit_pad_scene
 from rsn.recognition.bootstrap import accuracy_interval, group_weights
-from rsn.recognition.chain import describe, locate
+from rsn.recognition.chain import describe, locate, roi_features
 from rsn.recognition.evaluation import NOT_FOUND, fit_predict, grouped_folds
-from rsn.recognition.pad_fit import chroma_distortion, chroma_reference, content_box
+from rsn.recognition.features import to_gray
+from rsn.recognition.pad_fit import (
+    chroma_distortion,
+    chroma_reference,
+    content_box,
+    light_edges,
+    pad_light,
+)
 from rsn.recognition.perturb import LIGHTING, Perturbation
 from rsn.recognition.robustness import with_method
+from rsn.recognition.roi import NoForegroundError, extract_roi
 from rsn.recognition.settings import ChainSettings
 from rsn.seeding import int_seed
 
@@ -109,6 +128,9 @@ def main() -> None:
     if "--calibrate" in arguments:
         _calibrate(base, tests)
         return
+    if "--fidelity" in arguments:
+        _fidelity(base, methods, tests, cells, seed)
+        return
     labels = np.array([cls for cls, _ in keys])
     groups = np.array([cls * 100 + y // 32 for cls, y in keys])
     is_test = np.array([y % 32 in TEST_VARIANTS for _, y in keys])
@@ -117,6 +139,21 @@ def main() -> None:
     weights = group_weights(
         groups[test_rows], resamples=int(cfg.recognition.bootstrap.resamples), seed=seed
     )
+
+    def scored(features: np.ndarray) -> np.ndarray:
+        predicted = np.full(len(keys), NOT_FOUND)
+        for fold, (train, test) in enumerate(splits):
+            fit_rows = train[~is_test[train]]
+            state = int_seed(seed, "recognition-classifier", "rbf_svm", fold)
+            test = test[is_test[test]]
+            predicted[test] = fit_predict(
+                "rbf_svm", features, labels, fit_rows, test, random_state=state
+            )
+        return predicted[test_rows]
+
+    if "--decompose" in arguments:
+        _decompose(base, methods, images, keys, cells, seed, scored, labels[test_rows])
+        return
     print(
         f"{len(keys)} published images ({len(TRAIN_VARIANTS)} training + {len(TEST_VARIANTS)} "
         f"test variants of {len(np.unique(groups))} originals), {cfg.recognition.folds}-fold "
@@ -147,17 +184,6 @@ def main() -> None:
         table[("clean", 0.0)] = (clean, np.ones(len(test_rows)))
         results[method] = table
         print(f"  {method}: features and masks in {time.perf_counter() - start:.0f} s")
-
-    def scored(features: np.ndarray) -> np.ndarray:
-        predicted = np.full(len(keys), NOT_FOUND)
-        for fold, (train, test) in enumerate(splits):
-            fit_rows = train[~is_test[train]]
-            state = int_seed(seed, "recognition-classifier", "rbf_svm", fold)
-            test = test[is_test[test]]
-            predicted[test] = fit_predict(
-                "rbf_svm", features, labels, fit_rows, test, random_state=state
-            )
-        return predicted[test_rows]
 
     print(
         "\n| cell | "
@@ -194,29 +220,155 @@ def main() -> None:
     _cost(base, tests, seed, methods)
 
 
+def _fidelity(
+    base: ChainSettings,
+    methods: tuple[str, ...],
+    images: list[np.ndarray],
+    cells: list[tuple[str, float]],
+    seed: int,
+) -> None:
+    # Label-free: the lit chain against the clean chain of the same image (test images only).
+    print(
+        "| cell | method | mask precision | mask recall | HOG distance, clean mask (p90) "
+        "| HOG distance, own mask (p90) |"
+    )
+    print("|" + " --- |" * 6)
+    for method in methods:
+        settings = with_method(base, method)
+        clean = [fit_pad_scene(image, settings.background) for image in images]
+        length = settings.features.roi_hog.length
+        reference = [_roi_hog(scene, mask, settings, length) for _, mask, scene in clean]
+        gate = background.unexplained
+        background.unexplained = lambda *args, **kwargs: 1.0  # every picture relit
+        try:
+            relit_clean = [fit_pad_scene(image, settings.background)[2] for image in images]
+        finally:
+            background.unexplained = gate
+        floor = [
+            np.linalg.norm(_roi_hog(scene, mask, settings, length) - ref)
+            for scene, (_, mask, _), ref in zip(relit_clean, clean, reference, strict=True)
+        ]
+        floor_text = f"{np.mean(floor):.3f} ({np.quantile(floor, 0.9):.3f})"
+        print(f"| clean relit | {method} | | | {floor_text} | |")
+        for kind, level in cells:
+            lit = Perturbation(kind, level, seed)
+            precision, recall, scene_distance, own_distance = [], [], [], []
+            for row, (image, (_, clean_mask, _), ref) in enumerate(
+                zip(images, clean, reference, strict=True)
+            ):
+                _, mask, scene = fit_pad_scene(lit(image, row), settings.background)
+                if mask.shape != clean_mask.shape:
+                    # The light moved the picture's content box (never seen on these cells).
+                    raise SystemExit(f"{kind} {level:g}: test image {row} changed its picture size")
+                both = np.count_nonzero((mask > 0) & (clean_mask > 0))
+                precision.append(both / max(np.count_nonzero(mask), 1))
+                recall.append(both / max(np.count_nonzero(clean_mask), 1))
+                scene_distance.append(
+                    np.linalg.norm(_roi_hog(scene, clean_mask, settings, length) - ref)
+                )
+                own_distance.append(np.linalg.norm(_roi_hog(scene, mask, settings, length) - ref))
+            print(
+                f"| {kind} {level:g} | {method} | {np.mean(precision):.3f} | {np.mean(recall):.3f} "
+                f"| {np.mean(scene_distance):.3f} ({np.quantile(scene_distance, 0.9):.3f}) "
+                f"| {np.nanmean(own_distance):.3f} ({np.nanquantile(own_distance, 0.9):.3f}) |"
+            )
+
+
+def _decompose(
+    base: ChainSettings,
+    methods: tuple[str, ...],
+    images: dict[tuple[int, int], np.ndarray],
+    keys: list[tuple[int, int]],
+    cells: list[tuple[str, float]],
+    seed: int,
+    scored: Callable[[np.ndarray], np.ndarray],
+    truth: np.ndarray,
+) -> None:
+    # The ROI-HOG of a lit test image cut from each pairing of (lit or clean) mask and scene;
+    # training images keep their clean features.
+    pairings = ("lit mask, lit scene", "clean mask, lit scene", "lit mask, clean scene")
+    print("| cell | method | " + " | ".join(pairings) + " |")
+    print("|" + " --- |" * (2 + len(pairings)))
+    test_rows = [row for row, key in enumerate(keys) if key[1] % 32 in TEST_VARIANTS]
+    for method in methods:
+        settings = with_method(base, method)
+        clean = np.stack(
+            [
+                describe(images[key], settings, features=("roi_hog",)).features["roi_hog"]
+                for key in keys
+            ]
+        )
+        clean_cuts = {
+            row: fit_pad_scene(images[keys[row]], settings.background)[1:] for row in test_rows
+        }
+        for kind, level in cells:
+            lit = Perturbation(kind, level, seed)
+            features = {pairing: clean.copy() for pairing in pairings}
+            for row in test_rows:
+                _, mask, scene = fit_pad_scene(lit(images[keys[row]], row), settings.background)
+                clean_mask, clean_scene = clean_cuts[row]
+                cuts = ((mask, scene), (clean_mask, scene), (mask, clean_scene))
+                for pairing, (cut_mask, cut_scene) in zip(pairings, cuts, strict=True):
+                    features[pairing][row] = _roi_hog(cut_scene, cut_mask, settings, clean.shape[1])
+            accuracies = [
+                f"{np.mean(scored(features[pairing]) == truth):.3f}" for pairing in pairings
+            ]
+            print(f"| {kind} {level:g} | {method} | " + " | ".join(accuracies) + " |")
+
+
+def _roi_hog(
+    scene: np.ndarray, mask: np.ndarray, settings: ChainSettings, length: int
+) -> np.ndarray:
+    # chain.describe's ROI-HOG, from a given mask and scene (NaN: nothing found).
+    try:
+        roi = extract_roi(to_gray(scene), mask, **settings.roi.options())
+    except NoForegroundError:
+        return np.full(length, np.nan)
+    return roi_features(roi.image, roi.upright_contour, settings.features, names=("roi_hog",))[
+        "roi_hog"
+    ]
+
+
 def _calibrate(base: ChainSettings, images: list[np.ndarray]) -> None:
     # chromatic's parameters, read off clean pictures (never a lit one, never an accuracy).
     settings = with_method(base, "chromatic")
     bg = settings.background
     robust = [locate(image, None, with_method(base, "robust")).mask > 0 for image in images]
-    distortions = []
+    distortions, lights = [], []
     for image in images:
         top, bottom, left, right = content_box(image)
         picture = cv2.medianBlur(image[top:bottom, left:right], bg.denoise_px)
         centre, spread = chroma_reference(picture, step_px=bg.fit_step_px)
         distortions.append(chroma_distortion(picture, centre, spread))
+        lights.append(pad_light(picture, window_px=bg.shading_window_px, scale=bg.shading_scale))
     print(f"{len(images)} clean test images, chromaticity against the pad's (robust sigmas):")
     for sigmas in (3.0, 4.0, 5.0, 6.0, 8.0):
         pad = np.mean([np.mean(d[~m] > sigmas) for d, m in zip(distortions, robust, strict=True)])
         steel = np.mean([np.mean(d[m] > sigmas) for d, m in zip(distortions, robust, strict=True)])
         print(f"  beyond {sigmas:g}: pad {pad:.4f}, robust mask {steel:.3f}")
+    for tolerance in (0.05, 0.1, 0.2):
+        on_edges = [
+            np.mean(light_edges(light, tolerance=tolerance, size_hw=d.shape))
+            for light, d in zip(lights, distortions, strict=True)
+        ]
+        print(
+            f"  on an edge of the light at tolerance {tolerance:g}: mean {np.mean(on_edges):.4f}, "
+            f"p90 {np.quantile(on_edges, 0.9):.4f} of the picture"
+        )
     for near_px in (2, 3, 4, 5, 6, 8):
+        # The nearness bound alone: the edge rule off (a tolerance no light reaches).
         evidence = background.ChromaEvidence(
-            np.zeros(2, np.float32), np.ones(2, np.float32), 0.0, bg.chroma_near_sigmas, near_px
+            np.zeros(2, np.float32),
+            np.ones(2, np.float32),
+            exclude_sigmas=0.0,
+            near_sigmas=bg.chroma_near_sigmas,
+            near_px=near_px,
+            clip_sigmas=bg.chroma_clip_sigmas,
+            edge_tolerance=1.0,
         )
         removed = [
-            np.count_nonzero(m & (evidence.near(d) == 0)) / max(np.count_nonzero(m), 1)
-            for d, m in zip(distortions, robust, strict=True)
+            np.count_nonzero(m & (evidence.near(d, light) == 0)) / max(np.count_nonzero(m), 1)
+            for d, light, m in zip(distortions, lights, robust, strict=True)
         ]
         print(
             f"  robust mask beyond {near_px} px of evidence ({bg.chroma_near_sigmas:g} sigmas): "

@@ -68,6 +68,11 @@ background:
   # relit grey +- this many of the model's standard deviations (a mis-relit strip of pad along a
   # shadow edge must not enter R). 3, the fit's outlier bound (`outlier_sigmas`), not tuned.
   chroma_clip_sigmas: 3.0
+  # chromatic: where the shrunk light's 3x3 maximum and minimum differ by more than this
+  # fraction of the maximum (a shadow's border), a relit foreground pixel must be chromatic
+  # evidence itself, not merely near it. 0.1: twice `shading_tolerance` (a light 5 % off the
+  # smooth field is a shadow), never tuned on a lit image's accuracy.
+  chroma_edge_tolerance: 0.1
   # chromatic: a picture not relit whose quadratic field's darkest grey is below this fraction
   # of its brightest is divided by the field (a strong gradient of the lamp). The 200 clean test
   # images of the bench: at least 0.927 (5th percentile 0.942); 0.85 leaves every one as it is.

@@ -7,19 +7,23 @@ import numpy as np
 import pytest
 from conftest import PAD_BGR, STEEL_BGR, instrument_mask, pad_image
 
+from rsn.recognition import background
 from rsn.recognition.background import (
     fit_pad,
     fit_pad_foreground,
     fit_pad_scene,
     foreground_mask,
 )
+from rsn.recognition.features import to_gray
 from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
     chroma_distortion,
     chroma_reference,
+    light_edges,
     pad_light,
     relit,
     robust_pad_frame,
+    shrink,
     unexplained,
 )
 from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
@@ -42,6 +46,7 @@ ROBUST = BackgroundSettings(
     chroma_near_px=4,
     chroma_variance_scale=1.5,
     chroma_clip_sigmas=3.0,
+    chroma_edge_tolerance=0.1,
     chroma_flat_ratio=0.85,
     var_threshold=45,
     # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
@@ -203,6 +208,61 @@ def test_the_instrument_is_cut_from_the_relit_picture():
     assert np.array_equal(fit_pad_scene(image, ROBUST)[2], image)  # robust: as it is
 
 
+@pytest.mark.parametrize("settings", [SHADING, CHROMATIC], ids=["shading", "chromatic"])
+def test_the_scene_is_the_picture_as_it_is_relit_not_its_denoised_copy(settings):
+    # Steel with fine detail (a bright dot, 40 levels up, on every third row and column) under
+    # a shadow: the median the model's picture passes removes every dot (at most 4 of its 25
+    # pixels); the scene keeps them, relit by the same light as the steel around them.
+    image = pad_image(236, 300, 4, angle_deg=0, seed=4)
+    outline = instrument_mask(236, 300, 4, angle_deg=0)
+    rows, columns = np.indices(outline.shape)
+    dots = (outline > 0) & (rows % 3 == 0) & (columns % 3 == 0)
+    image[dots] = np.asarray(STEEL_BGR) + 40
+    shadowed = _shadowed(image, darkening=0.5, columns=slice(None, 120))
+    model, _, scene = fit_pad_scene(shadowed, settings)
+    assert model.shading is not None
+    # Compared inside the steel, 3 px from its outline, in the light (columns 160-199).
+    steel = (cv2.erode(outline, np.ones((7, 7), np.uint8)) > 0) & (columns >= 160) & (columns < 200)
+    grey = to_gray(scene).astype(float)
+    assert grey[dots & steel].mean() - grey[~dots & steel].mean() > 25
+    denoised = to_gray(cv2.medianBlur(shadowed, 5)).astype(float)
+    assert abs(denoised[dots & steel].mean() - denoised[~dots & steel].mean()) < 2
+
+
+def test_the_relit_variance_is_the_lit_pads():
+    # Relighting divides a shadow's noise by its light: the pad under the lamp (the brighter
+    # half of the light) has the noise of a clean picture, sigma 3; the shadow's is 7.5.
+    rng = np.random.default_rng(2)
+    light = np.full((120, 160, 3), 220, np.uint8)
+    light[:, 80:] = 88
+    noise = np.where(np.arange(160)[None, :, None] < 80, 3.0, 7.5)
+    picture = np.clip(np.rint(RELIT_LEVEL + rng.normal(0, 1, (120, 160, 3)) * noise), 0, 255)
+    variance = background._lit_pad_variance(picture.astype(np.uint8), light, 4)
+    assert variance == pytest.approx(9.0, rel=0.15)
+
+
+def test_light_edges_lie_along_a_step_of_the_light_only():
+    light = np.full((30, 40, 3), 200, np.uint8)
+    assert not light_edges(light, tolerance=0.1, size_hw=(120, 160)).any()
+    light[:, 20:] = 150
+    edges = light_edges(light, tolerance=0.1, size_hw=(120, 160))
+    # Shrunk columns 19 and 20 see both sides in their 3x3: full columns 76-83.
+    assert edges[:, 76:84].all() and not edges[:, :76].any() and not edges[:, 84:].any()
+    assert not light_edges(light, tolerance=0.3, size_hw=(120, 160)).any()
+    with pytest.raises(ValueError, match="tolerance"):
+        light_edges(light, tolerance=0.0, size_hw=(120, 160))
+
+
+def test_a_shrunk_picture_given_gives_the_same_light():
+    image = _shadowed(pad_image(236, 300, 2, seed=3), darkening=0.4, columns=slice(150, None))
+    exclude = instrument_mask(236, 300, 2) > 0
+    for left_out in (None, exclude):
+        assert np.array_equal(
+            pad_light(image, window_px=41, scale=4, exclude=left_out, shrunk=shrink(image, 4)),
+            pad_light(image, window_px=41, scale=4, exclude=left_out),
+        )
+
+
 def test_the_shading_model_is_robust_unless_the_light_has_a_shadow():
     # A clean picture keeps the robust model (same mask); a shadowed one gets the relit
     # model, which relights every frame it is given: the same mask as the fit's own.
@@ -286,15 +346,15 @@ def test_the_pads_light_leaves_the_excluded_steel_out_of_its_median():
 def test_the_chromatic_mask_survives_a_hard_shadow_half_plane_across_a_grey_bar(kind, angle_deg):
     # The same scene as the shading test: the chromatic mask is the known instrument, the
     # quadratic field's outlines the shadow. (Where the edge crosses the steel, steel takes the
-    # bilinear light, a ramp 4 px wide: a few px of it are lost there, IoU 0.80-0.94 against
-    # shading's 0.87-0.89; on the data set's shadows it is the better mask, bench_lighting.)
+    # bilinear light, a ramp 4 px wide: a few px of it are lost there, IoU 0.89-0.95 against
+    # shading's 0.87-0.89; without the edge rule, pad along the edge joins it, 0.80-0.94.)
     height, width = 236, 300
     image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
     truth = instrument_mask(height, width, kind, angle_deg=angle_deg)
     shadowed = _shadowed(image, darkening=0.5, columns=slice(165, None))
     _, new = fit_pad_foreground(shadowed, CHROMATIC)
     _, old = fit_pad_foreground(shadowed, ROBUST)
-    assert _iou(new, truth) >= 0.78
+    assert _iou(new, truth) >= 0.85
     assert _iou(old, truth) < 0.2
 
 

@@ -63,16 +63,32 @@ Four methods (``recognition.background.method``):
     clipped to the relit grey +- ``chroma_clip_sigmas`` of the model's spread, so a strip of
     pad that a misjudged light edge relit too bright or too dark does not enter ``R``'s
     gradients.
+    Three rules keep the relit picture close to what a uniform lamp would have shown
+    (measured without labels by ``bench/bench_lighting.py --fidelity``: the lit chain's mask
+    and ROI-HOG against the clean image's). (a) The scene, the picture the instrument is cut
+    from, is the picture AS IT IS divided by the light, never its denoised copy, which only
+    the model sees: ``R``'s features are learnt on pictures as they are, and the median takes
+    the steel's fine texture (a clean picture relit from its copy lies twice as far, in
+    ROI-HOG, from its own). (b) The relit model's variance is the spread of the relit pad
+    where the light is at least its median: relighting divides a shadow's noise by its light,
+    and with the shadow's spread in it the model widens until low-contrast steel in the light
+    drowns. (c) On an edge of the light (the shrunk light's 3x3 maximum and minimum differing
+    by more than ``chroma_edge_tolerance`` of the maximum,
+    :func:`~rsn.recognition.pad_fit.light_edges`), a relit pixel is foreground only on
+    chromatic evidence itself, not merely near it: a shadow's border is where the light is
+    least certain, and pad relit a little too bright or dark there passes within
+    ``chroma_near_px`` of the steel. (a) and (b) hold for ``shading``'s relit pictures too.
     A picture the smooth field explains but whose field is steep (its darkest point below
     ``chroma_flat_ratio`` of its brightest: a strong gradient of the lamp, never a clean
     picture of the data set) is FLATTENED: divided by that field, times ``RELIT_LEVEL``,
     the model the grey pad with the robust variance in those units; the instrument is cut
-    from the flattened picture, so the dark side's steel keeps its contrast.
+    from the picture as it is, flattened, so the dark side's steel keeps its contrast.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -83,9 +99,12 @@ from rsn.recognition.pad_fit import (
     chroma_fit,
     content_box,
     empty_pad_frame,
+    full_light,
+    light_edges,
     pad_light,
-    relit,
     robust_pad_frame,
+    shrink,
+    under_light,
     unexplained,
 )
 from rsn.recognition.settings import BackgroundSettings
@@ -114,6 +133,9 @@ class ChromaEvidence:
     clip_sigmas : float
         The scene's pad (outside the mask) is clipped to the relit grey +- this many of the
         model's standard deviations.
+    edge_tolerance : float
+        On an edge of the light (:func:`~rsn.recognition.pad_fit.light_edges` at this
+        tolerance) only chromatic evidence itself is near it (:meth:`near`).
     """
 
     centre: np.ndarray
@@ -122,18 +144,27 @@ class ChromaEvidence:
     near_sigmas: float
     near_px: int
     clip_sigmas: float
+    edge_tolerance: float
 
     def distortion(self, picture: np.ndarray) -> np.ndarray:
         """(h, w) float32 :func:`~rsn.recognition.pad_fit.chroma_distortion` of `picture`."""
         return chroma_distortion(picture, self.centre, self.spread)
 
-    def near(self, distortion: np.ndarray) -> np.ndarray:
-        """(h, w) uint8: 255 within :attr:`near_px` of chromatic evidence, 0 elsewhere."""
+    def near(self, distortion: np.ndarray, light: np.ndarray) -> np.ndarray:
+        """(h, w) uint8: 255 within :attr:`near_px` of chromatic evidence, 0 elsewhere; on an
+        edge of the shrunk `light` (:func:`~rsn.recognition.pad_fit.pad_light`), 255 on the
+        evidence only.
+
+        A shadow's border is where the light is least certain: a pixel of it relit a little
+        too bright or too dark is pad of the pad's chromaticity, and within ``near_px`` of
+        the steel it would pass; there the instrument must show its own colour.
+        """
         evidence = (distortion > self.near_sigmas).astype(np.uint8)
         evidence = cv2.morphologyEx(evidence, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
         side = 2 * self.near_px + 1
         grown = cv2.dilate(evidence, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (side, side)))
-        return grown * np.uint8(255)
+        edges = light_edges(light, tolerance=self.edge_tolerance, size_hw=distortion.shape)
+        return np.where(edges, evidence, grown) * np.uint8(255)
 
 
 @dataclass(frozen=True)
@@ -200,7 +231,7 @@ def fit_pad(image: np.ndarray, settings: BackgroundSettings) -> PadModel:
     (they would be cut out of the foreground). ``shading`` removes shadows before the model
     instead, by the picture's own light, never by a colour rule.
     """
-    return _fitted(image, settings)[0]
+    return _fitted(image, settings).model
 
 
 def fit_pad_foreground(
@@ -224,29 +255,29 @@ def fit_pad_scene(
     model : PadModel
     mask : (h, w) uint8
     scene : (h, w, 3) uint8
-        The picture as it is (``ring``, ``robust``) or relit, denoised (``shading``,
-        ``chromatic``): the instrument under uniform light, no shadow edge across its ROI.
+        The picture as it is (``ring``, ``robust``), or as it is relit or flattened by the
+        light found on its denoised copy (``shading``, ``chromatic``): the instrument under
+        uniform light, no shadow edge across its ROI (:func:`_scene`).
     """
-    model, picture, near = _fitted_near(image, settings)
-    mask = _foreground(model, picture, settings.smooth_px, near)
-    if model.chroma is not None:
-        picture = _clip_pad(model, picture, mask)
-    relit_scene = model.shading is not None or model.flat is not None
-    return model, mask, picture if relit_scene else model.picture(image)
+    fitted = _fitted(image, settings)
+    mask = _foreground(fitted.model, fitted.picture, settings.smooth_px, fitted.near)
+    return fitted.model, mask, _scene(fitted.model, fitted.model.picture(image), fitted.light, mask)
 
 
-def _fitted(image: np.ndarray, settings: BackgroundSettings) -> tuple[PadModel, np.ndarray]:
-    return _fitted_near(image, settings)[:2]
+class _Fit(NamedTuple):
+    # The model; the picture it learnt from, as the model sees images (denoised, relit or
+    # flattened); the ``chromatic`` mask's bound (ChromaEvidence.near; None: no bound); the
+    # full-size light a relit picture was divided by (full_light; None: not relit).
+    model: PadModel
+    picture: np.ndarray
+    near: np.ndarray | None
+    light: np.ndarray | None
 
 
-def _fitted_near(
-    image: np.ndarray, settings: BackgroundSettings
-) -> tuple[PadModel, np.ndarray, np.ndarray | None]:
-    # The model, the picture it learnt from, as the model sees images (denoised), and the
-    # ``chromatic`` mask's bound (ChromaEvidence.near; None: no bound).
+def _fitted(image: np.ndarray, settings: BackgroundSettings) -> _Fit:
     if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
         raise ValueError(f"expected an (H, W, 3) uint8 image, got {image.shape} {image.dtype}")
-    shading, chroma, near, flat = None, None, None, None
+    shading, chroma, near, flat, light = None, None, None, None, None
     if settings.method == "ring":
         box, size = (0, image.shape[0], 0, image.shape[1]), 0
         picture = image
@@ -264,15 +295,19 @@ def _fitted_near(
             iterations=settings.iterations,
         )
         if settings.method in ("shading", "chromatic"):
-            light = pad_light(
-                picture, window_px=settings.shading_window_px, scale=settings.shading_scale
+            shrunk = shrink(picture, settings.shading_scale)
+            small = pad_light(
+                picture,
+                window_px=settings.shading_window_px,
+                scale=settings.shading_scale,
+                shrunk=shrunk,
             )
-            missed = unexplained(light, frame, tolerance=settings.shading_tolerance)
+            missed = unexplained(small, frame, tolerance=settings.shading_tolerance)
             # Relit only when the smooth field misses a shadow's worth of the pad: a picture
             # it explains keeps the robust model, and every uniform-light result with it.
             if missed > settings.shading_min_fraction:
                 shading = (settings.shading_window_px, settings.shading_scale)
-                scale = 1.0
+                scale, steel = 1.0, None
                 if settings.method == "chromatic":
                     centre, chroma_spread, distortion = chroma_fit(
                         picture, step_px=settings.fit_step_px
@@ -284,27 +319,22 @@ def _fitted_near(
                         near_sigmas=settings.chroma_near_sigmas,
                         near_px=settings.chroma_near_px,
                         clip_sigmas=settings.chroma_clip_sigmas,
+                        edge_tolerance=settings.chroma_edge_tolerance,
                     )
-                    light = pad_light(
+                    small = pad_light(
                         picture,
                         window_px=settings.shading_window_px,
                         scale=settings.shading_scale,
                         exclude=distortion > chroma.exclude_sigmas,
+                        shrunk=shrunk,
                     )
-                    near = chroma.near(distortion)
+                    near = chroma.near(distortion, small)
                     scale = settings.chroma_variance_scale
-                    picture = relit(picture, light, steel=distortion > chroma.near_sigmas)
-                else:
-                    picture = relit(picture, light)
-                # The relit pad is grey RELIT_LEVEL by construction; its spread about it
-                # (robust: the instrument is a minority), on the fit's grid.
+                    steel = distortion > chroma.near_sigmas
+                light = full_light(picture, small, steel=steel)
+                picture = under_light(picture, light)
                 frame = np.full_like(picture, int(RELIT_LEVEL))
-                step = settings.fit_step_px
-                grid = picture[step // 2 :: step, step // 2 :: step].reshape(-1, 3)
-                spread = _MAD_TO_SIGMA * np.median(
-                    np.abs(grid.astype(np.float32) - RELIT_LEVEL), axis=0
-                )
-                variance = scale * float(np.mean(spread**2))
+                variance = scale * _lit_pad_variance(picture, light, settings.fit_step_px)
             elif settings.method == "chromatic" and _darkest_to_brightest(frame) < (
                 settings.chroma_flat_ratio
             ):
@@ -333,7 +363,25 @@ def _fitted_near(
         chroma=chroma,
         flat=flat,
     )
-    return model, picture, near
+    return _Fit(model, picture, near, light)
+
+
+def _lit_pad_variance(relit_picture: np.ndarray, light: np.ndarray, step_px: int) -> float:
+    # The relit pad is grey RELIT_LEVEL by construction; its variance about it (robust: the
+    # instrument is a minority), on the fit's grid where the light is at least its median.
+    # Relighting divides the pad's noise by the light, so a shadowed pad's spread is inflated;
+    # the brighter half is the pad under the lamp, as on a clean picture (where the two halves
+    # barely differ): with all of it, a shadow's noise would widen the model until the steel
+    # in the light drowns.
+    # In integers (the channels' sum for their mean; absolute deviations from the integer
+    # level): the medians are those of the floats, exactly.
+    offset = step_px // 2
+    grid = relit_picture[offset::step_px, offset::step_px].reshape(-1, 3)
+    grey = light[offset::step_px, offset::step_px].reshape(-1, 3).sum(axis=1, dtype=np.uint16)
+    lit = np.ascontiguousarray(grid[grey >= np.median(grey)])
+    deviation = cv2.absdiff(lit, np.full_like(lit, int(RELIT_LEVEL)))
+    spread = _MAD_TO_SIGMA * np.median(deviation, axis=0).astype(np.float32)
+    return float(np.mean(spread**2))
 
 
 def foreground_mask(model: PadModel, image: np.ndarray, *, smooth_px: int) -> np.ndarray:
@@ -367,24 +415,43 @@ def foreground_scene(
         raise ValueError(f"image {image.shape} does not fit the pad model {model.frame.shape}")
     denoised = _denoised(picture, model.denoise_px)
     if model.flat is not None:
-        denoised = _flattened(denoised, model.flat)
-        return _foreground(model, denoised, smooth_px), denoised
+        mask = _foreground(model, _flattened(denoised, model.flat), smooth_px)
+        return mask, _scene(model, picture, None, mask)
     if model.shading is None:
         return _foreground(model, denoised, smooth_px), picture
-    if model.chroma is None:
-        denoised = _relit(denoised, model.shading)
-        return _foreground(model, denoised, smooth_px), denoised
     window_px, scale = model.shading
-    distortion = model.chroma.distortion(denoised)
-    light = pad_light(
-        denoised,
-        window_px=window_px,
-        scale=scale,
-        exclude=distortion > model.chroma.exclude_sigmas,
-    )
-    denoised = relit(denoised, light, steel=distortion > model.chroma.near_sigmas)
-    mask = _foreground(model, denoised, smooth_px, model.chroma.near(distortion))
-    return mask, _clip_pad(model, denoised, mask)
+    near, steel = None, None
+    if model.chroma is None:
+        small = pad_light(denoised, window_px=window_px, scale=scale)
+    else:
+        distortion = model.chroma.distortion(denoised)
+        small = pad_light(
+            denoised,
+            window_px=window_px,
+            scale=scale,
+            exclude=distortion > model.chroma.exclude_sigmas,
+        )
+        near = model.chroma.near(distortion, small)
+        steel = distortion > model.chroma.near_sigmas
+    light = full_light(denoised, small, steel=steel)
+    mask = _foreground(model, under_light(denoised, light), smooth_px, near)
+    return mask, _scene(model, picture, light, mask)
+
+
+def _scene(
+    model: PadModel, picture: np.ndarray, light: np.ndarray | None, mask: np.ndarray
+) -> np.ndarray:
+    # The picture the instrument is cut from: as it is, relit by (divided by) the light or
+    # flattened by the field found on its denoised copy, never that copy itself. R's features
+    # are learnt from pictures as they are, and the median filter takes the steel's fine
+    # texture (its HOG moves a clean picture, relit, twice as far from the picture's own:
+    # ``bench/bench_lighting.py --fidelity``).
+    if model.flat is not None:
+        return _flattened(picture, model.flat)
+    if light is None:
+        return picture
+    scene = under_light(picture, light)
+    return scene if model.chroma is None else _clip_pad(model, scene, mask)
 
 
 def _clip_pad(model: PadModel, scene: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -410,11 +477,6 @@ def _foreground(
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, kernel)
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, kernel)
     return mask
-
-
-def _relit(picture: np.ndarray, shading: tuple[int, int]) -> np.ndarray:
-    window_px, scale = shading
-    return relit(picture, pad_light(picture, window_px=window_px, scale=scale))
 
 
 def _darkest_to_brightest(frame: np.ndarray) -> float:

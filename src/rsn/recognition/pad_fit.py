@@ -132,7 +132,12 @@ def robust_pad_frame(
 
 
 def pad_light(
-    image: np.ndarray, *, window_px: int, scale: int, exclude: np.ndarray | None = None
+    image: np.ndarray,
+    *,
+    window_px: int,
+    scale: int,
+    exclude: np.ndarray | None = None,
+    shrunk: np.ndarray | None = None,
 ) -> np.ndarray:
     """The pad's light behind `image`, shadow edges kept: a `window_px` median, shrunk.
 
@@ -152,6 +157,9 @@ def pad_light(
         theirs), so the instrument's dark steel no longer tips the median of a window near a
         shadow edge. Left out means a checkerboard of 0 and 255 in their place (half below,
         half above any pad value), which leaves the median of the pad pixels.
+    shrunk : (H // scale, W // scale, 3) uint8, optional, keyword-only
+        :func:`shrink` of `image` by `scale`, when the caller has it (the same light, one
+        resize fewer).
 
     Returns
     -------
@@ -164,9 +172,8 @@ def pad_light(
         raise ValueError(
             f"window_px={window_px}, scale={scale}: need scale >= 1 and window_px >= 3 * scale"
         )
-    height, width = image.shape[:2]
-    size = (max(width // scale, 1), max(height // scale, 1))
-    small = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
+    small = shrink(image, scale) if shrunk is None else shrunk
+    size = (small.shape[1], small.shape[0])
     if exclude is not None:
         # A median over the pad's pixels only: each shrunk pixel at least half excluded is
         # set to 0 or 255 in a checkerboard, as many below every pad value as above it, so
@@ -178,6 +185,14 @@ def pad_light(
             small[ys, xs] = np.where((ys + xs) % 2 == 0, 0, 255).astype(np.uint8)[:, None]
     # OpenCV's median takes an odd side; on uint8 it is the constant-time histogram filter.
     return cv2.medianBlur(small, 2 * (window_px // (2 * scale)) + 1)
+
+
+def shrink(image: np.ndarray, scale: int) -> np.ndarray:
+    """`image` shrunk `scale` times (area-averaged), at least 1 x 1: :func:`pad_light`'s
+    picture."""
+    height, width = image.shape[:2]
+    size = (max(width // scale, 1), max(height // scale, 1))
+    return cv2.resize(image, size, interpolation=cv2.INTER_AREA)
 
 
 def unexplained(light: np.ndarray, frame: np.ndarray, *, tolerance: float) -> float:
@@ -308,7 +323,34 @@ def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = No
     ----------
     image : (H, W, 3) uint8
     light : (h, w, 3) uint8
-        :func:`pad_light` of `image`, enlarged here edge-aware (below).
+        :func:`pad_light` of `image`, enlarged edge-aware (:func:`full_light`).
+    steel : (H, W) bool or uint8, optional, keyword-only
+        As for :func:`full_light`.
+
+    Returns
+    -------
+    (H, W, 3) uint8
+        The relit image (saturated at 255).
+    """
+    return under_light(image, full_light(image, light, steel=steel))
+
+
+def under_light(image: np.ndarray, light: np.ndarray) -> np.ndarray:
+    """(H, W, 3) uint8 `image` divided by its full-size `light` (:func:`full_light`), times
+    ``RELIT_LEVEL`` (saturated at 255)."""
+    return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
+
+
+def full_light(
+    image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = None
+) -> np.ndarray:
+    """The shrunk `light` (:func:`pad_light`) of `image` at `image`'s size, its edges kept.
+
+    Parameters
+    ----------
+    image : (H, W, 3) uint8
+        The picture whose colours choose the light at a shadow edge (below).
+    light : (h, w, 3) uint8
     steel : (H, W) bool or uint8, optional, keyword-only
         Pixels known to be steel (nonzero; by their chromaticity): they take the bilinear
         light, never the edge-aware choice, which is made by a pixel's own colour.
@@ -316,7 +358,6 @@ def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = No
     Returns
     -------
     (H, W, 3) uint8
-        The relit image (saturated at 255).
     """
     height, width = image.shape[:2]
     # Enlarged bilinearly, a step of the light becomes a ramp `scale` px wide, and the relit
@@ -336,15 +377,46 @@ def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = No
     bilinear, darker, lighter = (
         cv2.transform(cv2.absdiff(colours, c.astype(np.uint16)), summed) for c in candidates
     )
-    light = candidates[0].copy()
-    cv2.copyTo(candidates[1], cv2.compare(darker, bilinear, cv2.CMP_LT), light)
+    enlarged = candidates[0].copy()
+    cv2.copyTo(candidates[1], cv2.compare(darker, bilinear, cv2.CMP_LT), enlarged)
     nearest = cv2.min(bilinear, darker)
-    cv2.copyTo(candidates[2], cv2.compare(lighter, nearest, cv2.CMP_LT), light)
+    cv2.copyTo(candidates[2], cv2.compare(lighter, nearest, cv2.CMP_LT), enlarged)
     if steel is not None:
         # The nearest colour is the light's on the pad only: steel darker than the pad would
         # take the darker light (and come out relit pad-bright), so it takes the bilinear one.
-        cv2.copyTo(candidates[0], (steel > 0).astype(np.uint8), light)
-    return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
+        cv2.copyTo(candidates[0], (steel > 0).astype(np.uint8), enlarged)
+    return enlarged
+
+
+def light_edges(light: np.ndarray, *, tolerance: float, size_hw: tuple[int, int]) -> np.ndarray:
+    """Where the shrunk `light` (:func:`pad_light`) has an edge, at the full size `size_hw`.
+
+    A pixel is on an edge when the light's 3x3 maximum and minimum (grey, the channels' mean)
+    around its shrunk pixel differ by more than `tolerance` of the maximum: a shadow's border,
+    the width of a shrunk pixel either side of it.
+
+    Parameters
+    ----------
+    light : (h, w, 3) uint8
+    tolerance : float, keyword-only
+        A fraction of the brightest light (> 0).
+    size_hw : (int, int), keyword-only
+        The full picture's ``(H, W)``.
+
+    Returns
+    -------
+    (H, W) bool
+    """
+    if tolerance <= 0:
+        raise ValueError(f"tolerance={tolerance} must be positive")
+    # On the channels' sums (exact in float32), three times the grey.
+    kernel = np.ones((3, 3), np.uint8)
+    summed = np.ones((1, 3), np.float32)
+    darkest = cv2.transform(cv2.erode(light, kernel).astype(np.float32), summed)
+    brightest = cv2.transform(cv2.dilate(light, kernel).astype(np.float32), summed)
+    edges = cv2.compare(brightest - darkest, tolerance * np.maximum(brightest, 3.0), cv2.CMP_GT)
+    height, width = size_hw
+    return cv2.resize(edges, (width, height), interpolation=cv2.INTER_NEAREST) > 0
 
 
 def _robust_variance(residual: np.ndarray) -> float:

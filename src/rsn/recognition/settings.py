@@ -59,6 +59,10 @@ class BackgroundSettings:
     chroma_clip_sigmas : float
         ``chromatic``: outside the mask, the relit scene is clipped to the relit grey +- this
         many standard deviations of the model.
+    chroma_edge_tolerance : float
+        ``chromatic``: where the shrunk light's 3x3 maximum and minimum differ by more than
+        this fraction of the maximum (a shadow's border), a relit foreground pixel must be
+        chromatic evidence itself.
     chroma_flat_ratio : float
         ``chromatic``: a picture not relit whose smooth field's darkest grey is below this
         fraction of its brightest is divided by the field (a strong gradient).
@@ -84,6 +88,7 @@ class BackgroundSettings:
     chroma_near_px: int
     chroma_variance_scale: float
     chroma_clip_sigmas: float
+    chroma_edge_tolerance: float
     chroma_flat_ratio: float
     var_threshold: float
     smooth_px: int
@@ -110,6 +115,7 @@ class BackgroundSettings:
             chroma_near_px=int,
             chroma_variance_scale=float,
             chroma_clip_sigmas=float,
+            chroma_edge_tolerance=float,
             chroma_flat_ratio=float,
             var_threshold=float,
             smooth_px=int,

@@ -128,9 +128,6 @@ def main() -> None:
     if "--calibrate" in arguments:
         _calibrate(base, tests)
         return
-    if "--fidelity" in arguments:
-        _fidelity(base, methods, tests, cells, seed)
-        return
     labels = np.array([cls for cls, _ in keys])
     groups = np.array([cls * 100 + y // 32 for cls, y in keys])
     is_test = np.array([y % 32 in TEST_VARIANTS for _, y in keys])
@@ -151,6 +148,9 @@ def main() -> None:
             )
         return predicted[test_rows]
 
+    if "--fidelity" in arguments:
+        _fidelity(base, methods, [images[keys[row]] for row in test_rows], test_rows, cells, seed)
+        return
     if "--decompose" in arguments:
         _decompose(base, methods, images, keys, cells, seed, scored, labels[test_rows])
         return
@@ -224,10 +224,12 @@ def _fidelity(
     base: ChainSettings,
     methods: tuple[str, ...],
     images: list[np.ndarray],
+    rows: np.ndarray,
     cells: list[tuple[str, float]],
     seed: int,
 ) -> None:
-    # Label-free: the lit chain against the clean chain of the same image (test images only).
+    # Label-free: the lit chain against the clean chain of the same image (test images only;
+    # each lit by its row's seed, as in the accuracy table).
     print(
         "| cell | method | mask precision | mask recall | HOG distance, clean mask (p90) "
         "| HOG distance, own mask (p90) |"
@@ -253,10 +255,10 @@ def _fidelity(
         for kind, level in cells:
             lit = Perturbation(kind, level, seed)
             precision, recall, scene_distance, own_distance = [], [], [], []
-            for row, (image, (_, clean_mask, _), ref) in enumerate(
-                zip(images, clean, reference, strict=True)
+            for row, image, (_, clean_mask, _), ref in zip(
+                rows, images, clean, reference, strict=True
             ):
-                _, mask, scene = fit_pad_scene(lit(image, row), settings.background)
+                _, mask, scene = fit_pad_scene(lit(image, int(row)), settings.background)
                 if mask.shape != clean_mask.shape:
                     # The light moved the picture's content box (never seen on these cells).
                     raise SystemExit(f"{kind} {level:g}: test image {row} changed its picture size")

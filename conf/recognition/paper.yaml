@@ -57,9 +57,9 @@ background:
   # accuracy): beyond 6 sigmas lie 0.6 % of the pad (5: 1.1 %) and 74 % of the robust mask,
   # so at most 1 % of the pad is left out; the bound (3 sigmas, the fit's outlier bound; 96 %
   # of the robust mask beyond it) at 4 px removes 0.7 % of a clean robust mask (3 px: 1.0 %);
-  # `chroma_variance_scale` (relit variance over the relit pad's spread) 1.5 makes a clean
-  # picture, relit, closest to its robust mask (IoU 0.907, p10 0.856; 1: 0.902 / 0.833,
-  # 2: 0.905 / 0.823, 3: 0.875 / 0.744).
+  # `chroma_variance_scale` (relit variance over the spread of the lit half of the relit pad)
+  # 1.5 makes a clean picture, relit, closest to its robust mask (IoU 0.931, p10 0.887; 1: 0.929
+  # / 0.887, 2: 0.920 / 0.882, 3: 0.864 / 0.785; with the whole pad's spread it was 0.907).
   chroma_exclude_sigmas: 6.0
   chroma_near_sigmas: 3.0
   chroma_near_px: 4
@@ -71,7 +71,8 @@ background:
   # chromatic: where the shrunk light's 3x3 maximum and minimum differ by more than this
   # fraction of the maximum (a shadow's border), a relit foreground pixel must be chromatic
   # evidence itself, not merely near it. 0.1: twice `shading_tolerance` (a light 5 % off the
-  # smooth field is a shadow), never tuned on a lit image's accuracy.
+  # smooth field is a shadow), never tuned on a lit image's accuracy; on the 200 clean test
+  # images 0.4 % of a picture lies on such an edge (p90 1.5 %; 0.05: 1.8 %, 0.2: 0).
   chroma_edge_tolerance: 0.1
   # chromatic: a picture not relit whose quadratic field's darkest grey is below this fraction
   # of its brightest is divided by the field (a strong gradient of the lamp). The 200 clean test

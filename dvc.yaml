@@ -38,9 +38,9 @@ stages:
       # itself replaces it only with a new, verified copy (a failed download keeps the old one).
       - ${paths.raw}:
           persist: true
-      # The readers' dep (see conf/paths): persist, so that it stays with the dataset it vouches for.
+      # The readers' dep (see conf/paths). Cached, as the dataset it vouches for, so that a
+      # queued experiment's checkout has both; persist, so that it stays with it.
       - ${paths.raw_verified}:
-          cache: false
           persist: true
 
   augment_segmentation:

@@ -177,7 +177,7 @@ def test_the_dataset_survives_a_failed_forced_download() -> None:
     stage = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]["download"]
     assert stage["outs"] == [
         {"${paths.raw}": {"persist": True}},
-        {"${paths.raw_verified}": {"cache": False, "persist": True}},
+        {"${paths.raw_verified}": {"persist": True}},
     ]
 
 

@@ -13,6 +13,7 @@ from rsn.recognition.background import (
     fit_pad_foreground,
     fit_pad_scene,
     foreground_mask,
+    foreground_scene,
 )
 from rsn.recognition.features import to_gray
 from rsn.recognition.pad_fit import (
@@ -397,6 +398,9 @@ def test_the_chromatic_model_is_robust_unless_the_light_has_a_shadow():
     assert model.shading == (41, 4) and model.chroma is not None
     mask = foreground_mask(model, shadowed, smooth_px=CHROMATIC.smooth_px)
     assert np.array_equal(mask, fit_pad_foreground(shadowed, CHROMATIC)[1])
+    # ... and the same scene, relit by the frame's own light.
+    scene = foreground_scene(model, shadowed, smooth_px=CHROMATIC.smooth_px)[1]
+    assert np.array_equal(scene, fit_pad_scene(shadowed, CHROMATIC)[2])
     truth = instrument_mask(236, 300, 3, angle_deg=25)
     assert _iou(mask, truth) >= 0.9
 

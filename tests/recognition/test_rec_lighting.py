@@ -20,11 +20,12 @@ from rsn.recognition.pad_fit import (
     RELIT_LEVEL,
     chroma_distortion,
     chroma_reference,
+    full_light,
     light_edges,
     pad_light,
-    relit,
     robust_pad_frame,
     shrink,
+    under_light,
     unexplained,
 )
 from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
@@ -137,7 +138,8 @@ def test_lighting_strengths_out_of_range_are_refused():
 def test_relit_removes_a_hard_shadow_and_a_colour_cast_from_a_flat_pad():
     image = _shadowed(_flat(), darkening=0.5, columns=slice(70, None))
     image = np.clip(image * np.array([0.9, 1.0, 1.1]), 0, 255).astype(np.uint8)
-    out = relit(image, pad_light(image, window_px=41, scale=4)).astype(int)
+    light = full_light(image, pad_light(image, window_px=41, scale=4))
+    out = under_light(image, light).astype(int)
     # Away from the edge (the bilinear enlargement blurs it over ~scale px) the pad is grey
     # RELIT_LEVEL whatever its light and colour; at the edge a band of a few px.
     away = np.ones(image.shape[1], bool)
@@ -149,7 +151,8 @@ def test_relit_removes_a_hard_shadow_and_a_colour_cast_from_a_flat_pad():
 def test_relit_keeps_the_instrument_ratio_to_the_pad():
     image = pad_image(200, 260, 2, angle_deg=30, seed=2)
     truth = instrument_mask(200, 260, 2, angle_deg=30) > 0
-    out = relit(image, pad_light(image, window_px=41, scale=4)).astype(float)
+    light = full_light(image, pad_light(image, window_px=41, scale=4))
+    out = under_light(image, light).astype(float)
     expected = RELIT_LEVEL * image[truth].astype(float) / np.asarray(PAD_BGR, float)
     # The steel's mean colour relit: its ratio to the pad times the relit grey.
     assert out[truth].mean(axis=0) == pytest.approx(expected.mean(axis=0), rel=0.05)

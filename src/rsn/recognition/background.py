@@ -30,7 +30,7 @@ Four methods (``recognition.background.method``):
     over more than ``shading_min_fraction`` of the picture
     (:func:`~rsn.recognition.pad_fit.unexplained`): a cast shadow. Then the picture is
     RELIT: divided by that light, times a fixed grey
-    (:func:`~rsn.recognition.pad_fit.relit`). A cast shadow, a gradient or a warmer lamp
+    (:func:`~rsn.recognition.pad_fit.under_light`). A cast shadow, a gradient or a warmer lamp
     multiplies pad and steel alike, so the relit picture is the scene under uniform light;
     the model is that uniform pad (the frame is grey ``RELIT_LEVEL``), its variance the
     relit pad's robust spread. The instrument's reflectance ratio to the pad survives a
@@ -165,6 +165,36 @@ class ChromaEvidence:
         grown = cv2.dilate(evidence, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (side, side)))
         edges = light_edges(light, tolerance=self.edge_tolerance, size_hw=distortion.shape)
         return np.where(edges, evidence, grown) * np.uint8(255)
+
+    def light(
+        self,
+        picture: np.ndarray,
+        distortion: np.ndarray,
+        *,
+        window_px: int,
+        scale: int,
+        shrunk: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The full-size light of `picture` (denoised) with the steel left out, and the
+        mask's bound (:meth:`near`), from its :meth:`distortion`.
+
+        `window_px`, `scale` and `shrunk` are :func:`~rsn.recognition.pad_fit.pad_light`'s.
+
+        Returns
+        -------
+        light : (h, w, 3) uint8
+            :func:`~rsn.recognition.pad_fit.full_light`, the steel taking the bilinear light.
+        near : (h, w) uint8
+        """
+        small = pad_light(
+            picture,
+            window_px=window_px,
+            scale=scale,
+            exclude=distortion > self.exclude_sigmas,
+            shrunk=shrunk,
+        )
+        steel = distortion > self.near_sigmas
+        return full_light(picture, small, steel=steel), self.near(distortion, small)
 
 
 @dataclass(frozen=True)
@@ -307,7 +337,7 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> _Fit:
             # it explains keeps the robust model, and every uniform-light result with it.
             if missed > settings.shading_min_fraction:
                 shading = (settings.shading_window_px, settings.shading_scale)
-                scale, steel = 1.0, None
+                scale = 1.0
                 if settings.method == "chromatic":
                     centre, chroma_spread, distortion = chroma_fit(
                         picture, step_px=settings.fit_step_px
@@ -321,17 +351,16 @@ def _fitted(image: np.ndarray, settings: BackgroundSettings) -> _Fit:
                         clip_sigmas=settings.chroma_clip_sigmas,
                         edge_tolerance=settings.chroma_edge_tolerance,
                     )
-                    small = pad_light(
+                    light, near = chroma.light(
                         picture,
+                        distortion,
                         window_px=settings.shading_window_px,
                         scale=settings.shading_scale,
-                        exclude=distortion > chroma.exclude_sigmas,
                         shrunk=shrunk,
                     )
-                    near = chroma.near(distortion, small)
                     scale = settings.chroma_variance_scale
-                    steel = distortion > chroma.near_sigmas
-                light = full_light(picture, small, steel=steel)
+                else:
+                    light = full_light(picture, small)
                 picture = under_light(picture, light)
                 frame = np.full_like(picture, int(RELIT_LEVEL))
                 variance = scale * _lit_pad_variance(picture, light, settings.fit_step_px)
@@ -420,20 +449,12 @@ def foreground_scene(
     if model.shading is None:
         return _foreground(model, denoised, smooth_px), picture
     window_px, scale = model.shading
-    near, steel = None, None
+    near = None
     if model.chroma is None:
-        small = pad_light(denoised, window_px=window_px, scale=scale)
+        light = full_light(denoised, pad_light(denoised, window_px=window_px, scale=scale))
     else:
         distortion = model.chroma.distortion(denoised)
-        small = pad_light(
-            denoised,
-            window_px=window_px,
-            scale=scale,
-            exclude=distortion > model.chroma.exclude_sigmas,
-        )
-        near = model.chroma.near(distortion, small)
-        steel = distortion > model.chroma.near_sigmas
-    light = full_light(denoised, small, steel=steel)
+        light, near = model.chroma.light(denoised, distortion, window_px=window_px, scale=scale)
     mask = _foreground(model, under_light(denoised, light), smooth_px, near)
     return mask, _scene(model, picture, light, mask)
 

@@ -13,7 +13,8 @@ A smooth field cannot follow a cast shadow's edge. :func:`pad_light` is a piecew
 large median filter of the image, which keeps a straight step or ramp of the light where it
 is (the median of a step is the step) and drops the thin instrument (a minority of every
 window it lies in; or left out of it, where its colour gives it away); :func:`unexplained`
-measures how much of it the smooth field misses, and :func:`relit` divides the image by it.
+measures how much of it the smooth field misses, :func:`full_light` enlarges it and
+:func:`under_light` divides the image by it.
 :func:`chroma_reference` and :func:`chroma_distortion` measure a pixel's chromaticity against
 the pad's, which no shadow changes.
 
@@ -33,7 +34,7 @@ import numpy as np
 _OUTLIER_SIGMAS = 3.0
 # Median absolute deviation to standard deviation, for Gaussian noise.
 _MAD_TO_SIGMA = 1.4826
-# The relit pad's grey (:func:`relit`): near the real pad's (210-225 in the data set), and
+# The relit pad's grey (:func:`under_light`): near the real pad's (210-225 in the data set), and
 # below 255 so that steel up to 1.27 times as bright as the pad is not clipped.
 RELIT_LEVEL = 200.0
 
@@ -312,32 +313,14 @@ def _log_chroma(image: np.ndarray) -> np.ndarray:
     return cv2.merge([blue - green, red - green])
 
 
-def relit(image: np.ndarray, light: np.ndarray, *, steel: np.ndarray | None = None) -> np.ndarray:
-    """`image` under uniform light: divided by the pad's `light`, times ``RELIT_LEVEL``.
-
-    The relit image is ``RELIT_LEVEL * image / light`` per channel: the pad is grey
-    ``RELIT_LEVEL`` whatever its light and colour, the steel its reflectance ratio to the pad
-    times that, so a shadow, an exposure or a colour shift of the lamp leaves it unchanged.
-
-    Parameters
-    ----------
-    image : (H, W, 3) uint8
-    light : (h, w, 3) uint8
-        :func:`pad_light` of `image`, enlarged edge-aware (:func:`full_light`).
-    steel : (H, W) bool or uint8, optional, keyword-only
-        As for :func:`full_light`.
-
-    Returns
-    -------
-    (H, W, 3) uint8
-        The relit image (saturated at 255).
-    """
-    return under_light(image, full_light(image, light, steel=steel))
-
-
 def under_light(image: np.ndarray, light: np.ndarray) -> np.ndarray:
-    """(H, W, 3) uint8 `image` divided by its full-size `light` (:func:`full_light`), times
-    ``RELIT_LEVEL`` (saturated at 255)."""
+    """`image` under uniform light: divided by its full-size `light` (:func:`full_light`),
+    times ``RELIT_LEVEL``; (H, W, 3) uint8, saturated at 255.
+
+    Per channel, the pad becomes grey ``RELIT_LEVEL`` whatever its light and colour, and the
+    steel its reflectance ratio to the pad times that, so a shadow, an exposure or a colour
+    shift of the lamp leaves the relit image unchanged.
+    """
     return cv2.divide(image, np.maximum(light, 1), scale=RELIT_LEVEL)
 
 

@@ -35,12 +35,13 @@ clean picture relit (the gate forced open) with its robust mask at each variance
 
 from __future__ import annotations
 
+import contextlib
 import os
 import statistics
 import sys
 import time
 import zipfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -240,12 +241,8 @@ def _fidelity(
         clean = [fit_pad_scene(image, settings.background) for image in images]
         length = settings.features.roi_hog.length
         reference = [_roi_hog(scene, mask, settings, length) for _, mask, scene in clean]
-        gate = background.unexplained
-        background.unexplained = lambda *args, **kwargs: 1.0  # every picture relit
-        try:
+        with _every_picture_relit():
             relit_clean = [fit_pad_scene(image, settings.background)[2] for image in images]
-        finally:
-            background.unexplained = gate
         floor = [
             np.linalg.norm(_roi_hog(scene, mask, settings, length) - ref)
             for scene, (_, mask, _), ref in zip(relit_clean, clean, reference, strict=True)
@@ -376,9 +373,7 @@ def _calibrate(base: ChainSettings, images: list[np.ndarray]) -> None:
             f"  robust mask beyond {near_px} px of evidence ({bg.chroma_near_sigmas:g} sigmas): "
             f"mean {np.mean(removed):.4f}, p90 {np.quantile(removed, 0.9):.4f}"
         )
-    gate = background.unexplained
-    background.unexplained = lambda *args, **kwargs: 1.0  # every picture relit
-    try:
+    with _every_picture_relit():
         for scale in (1.0, 1.5, 2.0, 2.5, 3.0, 4.0):
             scaled = replace(settings, background=replace(bg, chroma_variance_scale=scale))
             agreement = [
@@ -389,6 +384,15 @@ def _calibrate(base: ChainSettings, images: list[np.ndarray]) -> None:
                 f"  variance scale {scale:g}: relit clean mask against robust's, IoU mean "
                 f"{np.mean(agreement):.3f}, p10 {np.quantile(agreement, 0.1):.3f}"
             )
+
+
+@contextlib.contextmanager
+def _every_picture_relit() -> Iterator[None]:
+    # The relighting gate forced open: a clean picture is relit as a shadowed one would be.
+    gate = background.unexplained
+    background.unexplained = lambda *args, **kwargs: 1.0
+    try:
+        yield
     finally:
         background.unexplained = gate
 

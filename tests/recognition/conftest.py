@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from rsn.imagestore import write_store
+from rsn.recognition.settings import BackgroundSettings
 
 PAD_BGR = (221, 209, 210)
 STEEL_BGR = (127, 138, 146)
@@ -56,6 +57,34 @@ def pad_image(
     image = pad(height, width, seed=seed)
     image[instrument_mask(height, width, kind, angle_deg=angle_deg, center=center) > 0] = STEEL_BGR
     return image
+
+
+def background_settings(method: str, *, var_threshold: float) -> BackgroundSettings:
+    """The background settings of the synthetic pads: the paper's config (conf/recognition)
+    but `var_threshold` and the smoothing (the synthetic rings are 4 px wire: a 7 px opening
+    would cut them off)."""
+    return BackgroundSettings(
+        method=method,
+        ring_px=6,
+        inset_px=4,
+        fit_step_px=4,
+        outlier_sigmas=3.0,
+        iterations=2,
+        denoise_px=5,
+        shading_window_px=41,
+        shading_scale=4,
+        shading_tolerance=0.05,
+        shading_min_fraction=0.2,
+        chroma_exclude_sigmas=6.0,
+        chroma_near_sigmas=3.0,
+        chroma_near_px=4,
+        chroma_variance_scale=1.5,
+        chroma_clip_sigmas=3.0,
+        chroma_edge_tolerance=0.1,
+        chroma_flat_ratio=0.85,
+        var_threshold=var_threshold,
+        smooth_px=3,
+    )
 
 
 # Each class at its own image size, like the real recognition set.

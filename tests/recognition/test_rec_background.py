@@ -3,35 +3,14 @@
 import cv2
 import numpy as np
 import pytest
-from conftest import STEEL_BGR, instrument_mask, pad, pad_image
+from conftest import STEEL_BGR, background_settings, instrument_mask, pad, pad_image
 
 from rsn.recognition.background import fit_pad, fit_pad_foreground, foreground_mask
 from rsn.recognition.pad_fit import content_box, empty_pad_frame, robust_pad_frame
 from rsn.recognition.perturb import perturb
 from rsn.recognition.settings import BackgroundSettings
 
-RING = BackgroundSettings(
-    method="ring",
-    ring_px=6,
-    inset_px=4,
-    fit_step_px=4,
-    outlier_sigmas=3.0,
-    iterations=2,
-    denoise_px=5,
-    shading_window_px=41,
-    shading_scale=4,
-    shading_tolerance=0.05,
-    shading_min_fraction=0.2,
-    chroma_exclude_sigmas=6.0,
-    chroma_near_sigmas=3.0,
-    chroma_near_px=4,
-    chroma_variance_scale=1.5,
-    chroma_clip_sigmas=3.0,
-    chroma_edge_tolerance=0.1,
-    chroma_flat_ratio=0.85,
-    var_threshold=30,
-    smooth_px=3,
-)
+RING = background_settings("ring", var_threshold=30)
 ROBUST = BackgroundSettings(**{**RING.__dict__, "method": "robust"})
 
 

@@ -5,7 +5,7 @@ import dataclasses
 import cv2
 import numpy as np
 import pytest
-from conftest import PAD_BGR, STEEL_BGR, instrument_mask, pad_image
+from conftest import PAD_BGR, STEEL_BGR, background_settings, instrument_mask, pad_image
 
 from rsn.recognition import background
 from rsn.recognition.background import (
@@ -29,31 +29,8 @@ from rsn.recognition.pad_fit import (
     unexplained,
 )
 from rsn.recognition.perturb import LIGHTING, Perturbation, perturb
-from rsn.recognition.settings import BackgroundSettings
 
-ROBUST = BackgroundSettings(
-    method="robust",
-    ring_px=6,
-    inset_px=4,
-    fit_step_px=4,
-    outlier_sigmas=3.0,
-    iterations=2,
-    denoise_px=5,
-    shading_window_px=41,
-    shading_scale=4,
-    shading_tolerance=0.05,
-    shading_min_fraction=0.2,
-    chroma_exclude_sigmas=6.0,
-    chroma_near_sigmas=3.0,
-    chroma_near_px=4,
-    chroma_variance_scale=1.5,
-    chroma_clip_sigmas=3.0,
-    chroma_edge_tolerance=0.1,
-    chroma_flat_ratio=0.85,
-    var_threshold=45,
-    # The synthetic rings are 4 px wire: a 7 px opening would cut them off.
-    smooth_px=3,
-)
+ROBUST = background_settings("robust", var_threshold=45)
 SHADING = dataclasses.replace(ROBUST, method="shading")
 CHROMATIC = dataclasses.replace(ROBUST, method="chromatic")
 
@@ -180,23 +157,6 @@ def test_the_smooth_field_explains_a_gradient_not_a_shadow():
         missed[name] = unexplained(light, frame, tolerance=0.05)
     assert missed["gradient"] < 0.05
     assert 0.4 < missed["shadow"] < 0.8
-
-
-@pytest.mark.parametrize(("kind", "angle_deg"), [(2, 20.0), (1, -15.0), (0, 40.0)])
-def test_the_shading_mask_survives_a_cast_shadow_across_the_instrument(kind, angle_deg):
-    # A synthetic instrument on the pad, a hard shadow halving the light over the right 45 %
-    # of the picture (across the instrument): the shading mask is the known instrument; the
-    # quadratic field's outlines the shadow (the quadratic background's failure).
-    height, width = 236, 300
-    image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
-    truth = instrument_mask(height, width, kind, angle_deg=angle_deg)
-    shadowed = _shadowed(image, darkening=0.5, columns=slice(165, None))
-    _, new = fit_pad_foreground(shadowed, SHADING)
-    _, old = fit_pad_foreground(shadowed, ROBUST)
-    assert _iou(new, truth) >= 0.85
-    assert _iou(old, truth) < 0.2
-    _, clean = fit_pad_foreground(image, SHADING)
-    assert _iou(clean, truth) >= 0.9
 
 
 def test_the_instrument_is_cut_from_the_relit_picture():
@@ -346,20 +306,27 @@ def test_the_pads_light_leaves_the_excluded_steel_out_of_its_median():
     assert np.abs(light[:, 26:].astype(int) - np.rint(0.5 * np.asarray(PAD_BGR))).max() <= 1
 
 
+@pytest.mark.parametrize("settings", [SHADING, CHROMATIC], ids=["shading", "chromatic"])
 @pytest.mark.parametrize(("kind", "angle_deg"), [(2, 20.0), (1, -15.0), (0, 40.0)])
-def test_the_chromatic_mask_survives_a_hard_shadow_half_plane_across_a_grey_bar(kind, angle_deg):
-    # The same scene as the shading test: the chromatic mask is the known instrument, the
-    # quadratic field's outlines the shadow. (Where the edge crosses the steel, steel takes the
-    # bilinear light, a ramp 4 px wide: a few px of it are lost there, IoU 0.89-0.95 against
-    # shading's 0.87-0.89; without the edge rule, pad along the edge joins it, 0.80-0.94.)
+def test_the_shadow_aware_mask_survives_a_hard_shadow_across_the_instrument(
+    settings, kind, angle_deg
+):
+    # A synthetic instrument on the pad, a hard shadow halving the light over the right 45 %
+    # of the picture (across the instrument): the shadow-aware mask is the known instrument;
+    # the quadratic field's outlines the shadow (the quadratic background's failure). (For
+    # chromatic, where the edge crosses the steel, steel takes the bilinear light, a ramp 4 px
+    # wide: a few px of it are lost there, IoU 0.89-0.95 against shading's 0.87-0.89; without
+    # the edge rule, pad along the edge joins it, 0.80-0.94.)
     height, width = 236, 300
     image = pad_image(height, width, kind, angle_deg=angle_deg, seed=5)
     truth = instrument_mask(height, width, kind, angle_deg=angle_deg)
     shadowed = _shadowed(image, darkening=0.5, columns=slice(165, None))
-    _, new = fit_pad_foreground(shadowed, CHROMATIC)
+    _, new = fit_pad_foreground(shadowed, settings)
     _, old = fit_pad_foreground(shadowed, ROBUST)
     assert _iou(new, truth) >= 0.85
     assert _iou(old, truth) < 0.2
+    _, clean = fit_pad_foreground(image, settings)
+    assert _iou(clean, truth) >= 0.9
 
 
 def test_the_chromatic_mask_survives_a_shadow_edge_along_the_shaft():

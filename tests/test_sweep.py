@@ -55,6 +55,28 @@ def test_a_best_on_the_grids_edge_is_warned_about(tmp_path: Path, capsys) -> Non
     assert "best" in (folder / "sweep.csv").read_text().splitlines()[0]
 
 
+def test_two_swept_keys_one_of_lists_are_plotted_per_other_value(tmp_path: Path) -> None:
+    # As `dvc exp run -S` of a HOG size and of an EFD order gives them: each key's panel draws
+    # one line per value of the other, a list among them.
+    grid = [
+        (
+            [f"recognition.roi_hog.size_wh={json.dumps(size)}", f"recognition.efd.order={order}"],
+            {"validation_accuracy": {"roi_hog": accuracy}},
+        )
+        for size, order, accuracy in [
+            ([24, 48], 3, 0.99),
+            ([32, 64], 3, 0.98),
+            ([24, 48], 4, 0.97),
+        ]
+    ]
+    folder = _multirun(tmp_path, grid)
+    assert main([str(folder), "--metric", "search.validation_accuracy.roi_hog"]) == 0
+    assert (folder / "sweep.png").read_bytes().startswith(PNG)
+    assert (
+        "| **0** | **3** | **[24, 48]** | **0.9900** | best |" in (folder / "sweep.md").read_text()
+    )
+
+
 def test_list_values_are_ordered_and_ties_reported(tmp_path: Path) -> None:
     sizes = [[16, 32], [24, 48], [32, 64], [40, 64]]
     grid = [

@@ -170,11 +170,16 @@ def plot(summary: Summary, path: Path) -> Path:
         grid = _grid(table[key].tolist())
         position = {_hashable(value): k for k, value in enumerate(grid)}
         others = [other for other in summary.swept if other != key]
-        groups = table.groupby(others, sort=False, dropna=False) if others else [((), table)]
-        for label, group in groups:
+        # Grouped by the other keys' hashable form: a list value (a HOG size) is not a key.
+        groups = (
+            table.groupby([table[o].map(_hashable) for o in others], sort=False, dropna=False)
+            if others
+            else [((), table)]
+        )
+        for _, group in groups:
             order = sorted(group.index, key=lambda i: position[_hashable(table.loc[i, key])])
             x = [position[_hashable(table.loc[i, key])] for i in order]
-            name = ", ".join(f"{o}={_show(v)}" for o, v in zip(others, _tuple(label), strict=True))
+            name = ", ".join(f"{o}={_show(group[o].iloc[0])}" for o in others)
             axis.plot(x, table.loc[order, summary.metric], "o-", label=name or None)
         for i in summary.best:
             axis.plot(
@@ -192,10 +197,6 @@ def plot(summary: Summary, path: Path) -> Path:
         axis.grid(alpha=0.3)
         axis.legend(fontsize=7)
     return save_figure(figure, path)
-
-
-def _tuple(label: Any) -> tuple:
-    return label if isinstance(label, tuple) else (label,)
 
 
 def write_summary(summary: Summary, out: Path) -> list[Path]:
